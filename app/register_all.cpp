@@ -1,0 +1,11 @@
+#include "commands.hpp"
+
+namespace rebay::app {
+
+void register_triangulate(CLI::App& app, Commands& commands);
+
+void register_all(CLI::App& app, Commands& commands) {
+  register_triangulate(app, commands);
+}
+
+}  // namespace rebay::app

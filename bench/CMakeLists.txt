@@ -1,0 +1,13 @@
+# Benchmarks against peers; each prints a table from one run. Not part of the test suite.
+find_package(CGAL QUIET)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE rebay_adaptors rebay_solvers rebay_framework rebay_warnings)
+  if(CGAL_FOUND)
+    target_link_libraries(${name} PRIVATE CGAL::CGAL)
+    target_compile_definitions(${name} PRIVATE REBAY_HAVE_CGAL=1)
+  endif()
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

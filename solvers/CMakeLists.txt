@@ -1,0 +1,11 @@
+# rebay_solvers: flow solvers that run on rebay meshes.
+file(GLOB_RECURSE solver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(solver_sources)
+  add_library(rebay_solvers STATIC ${solver_sources})
+else()
+  add_library(rebay_solvers INTERFACE)
+endif()
+if(solver_sources)
+  target_include_directories(rebay_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rebay_solvers PUBLIC rebay_framework PRIVATE rebay_warnings TBB::tbb)
+endif()
