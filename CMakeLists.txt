@@ -25,13 +25,16 @@ if(REBAY_SANITIZE)
 endif()
 
 # ---- dependencies (Debian 12 packages; scripts/install-deps.sh installs them) ----
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+# Order matters: TBB's own CMake config must define the TBB targets before VTK asks for them, and
+# OpenVDB's Find modules (Debian puts them in cmake/OpenVDB) come last so their FindTBB.cmake does
+# not shadow TBB's config.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
-find_package(TBB REQUIRED)
-find_package(OpenVDB REQUIRED)
+find_package(TBB CONFIG REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOCore)
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(muparser REQUIRED)
