@@ -17,8 +17,7 @@ option(REBAY_BUILD_BENCH "Build the benchmarks (need CGAL)" ON)
 
 # Warnings on, for our code only (third-party targets are imported as SYSTEM).
 add_library(rebay_warnings INTERFACE)
-target_compile_options(rebay_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion)
+target_compile_options(rebay_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 if(REBAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
