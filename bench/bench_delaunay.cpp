@@ -1,0 +1,152 @@
+// Delaunay kernel benchmark (issue 2): rebay's Bowyer-Watson against CGAL's Delaunay_triangulation_2
+// (Exact_predicates_inexact_constructions_kernel, points inserted as a range so CGAL spatially
+// sorts them) on the same points in the same run.
+//
+//   build/bench/bench_delaunay            the full table (1e5, 1e6, 1e7 uniform; 1e6 jittered grid)
+//   build/bench/bench_delaunay --quick    1e5 and 1e6 only
+//
+// Each measurement runs in a child process so that its peak RSS is its own; "bytes/pt" is the
+// child's peak RSS minus its RSS after generating the input, per point.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "delaunay/delaunay.hpp"
+
+#ifdef REBAY_HAVE_CGAL
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#endif
+
+namespace {
+
+using rebay::Vec2;
+
+std::vector<Vec2> make_points(const std::string& kind, long n) {
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> p;
+  p.reserve(static_cast<std::size_t>(n));
+  if (kind == "uniform") {
+    for (long i = 0; i < n; ++i) p.emplace_back(u(rng), u(rng));
+  } else {  // jittered grid: a sqrt(n) x sqrt(n) grid, each point moved by up to 1% of the spacing
+    const long side = std::lround(std::sqrt(static_cast<double>(n)));
+    for (long j = 0; j < side; ++j)
+      for (long i = 0; i < side; ++i)
+        p.emplace_back((static_cast<double>(i) + 0.01 * (u(rng) - 0.5)) / static_cast<double>(side),
+                       (static_cast<double>(j) + 0.01 * (u(rng) - 0.5)) / static_cast<double>(side));
+  }
+  return p;
+}
+
+long rss_kib() {  // current resident set, from /proc
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long v = 0;
+      status >> v;
+      return v;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0;
+}
+
+long peak_rss_kib() {
+  rusage r{};
+  getrusage(RUSAGE_SELF, &r);
+  return r.ru_maxrss;
+}
+
+struct Measure {
+  double seconds = 0;
+  long triangles = 0;
+  double bytes_per_point = 0;
+};
+
+// Runs one measurement in the current process (a child).
+Measure measure(const std::string& impl, const std::string& kind, long n) {
+  std::vector<Vec2> points = make_points(kind, n);
+  const long base = rss_kib();
+  Measure m;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (impl == "rebay") {
+    rebay::DelaunayResult r = rebay::delaunay_triangulate(std::move(points));
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.triangles = r.tri.num_real_triangles();
+  }
+#ifdef REBAY_HAVE_CGAL
+  else {
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    std::vector<K::Point_2> cp;
+    cp.reserve(points.size());
+    for (const Vec2& p : points) cp.emplace_back(p.x(), p.y());
+    std::vector<Vec2>().swap(points);
+    const auto t1 = std::chrono::steady_clock::now();
+    CGAL::Delaunay_triangulation_2<K> dt(cp.begin(), cp.end());
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    m.triangles = static_cast<long>(dt.number_of_faces());
+  }
+#endif
+  m.bytes_per_point = 1024.0 * static_cast<double>(peak_rss_kib() - base) / static_cast<double>(n);
+  return m;
+}
+
+Measure in_child(const std::string& impl, const std::string& kind, long n) {
+  int fds[2];
+  if (pipe(fds) != 0) std::exit(1);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const Measure m = measure(impl, kind, n);
+    if (write(fds[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) _exit(1);
+    _exit(0);
+  }
+  close(fds[1]);
+  Measure m;
+  if (read(fds[0], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) m.seconds = NAN;
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  struct Case {
+    const char* kind;
+    long n;
+  };
+  std::vector<Case> cases = {{"uniform", 100000}, {"uniform", 1000000}, {"jittered-grid", 1000000}};
+  if (!quick) cases.push_back({"uniform", 10000000});
+  std::printf("%-14s %9s %10s %10s %7s %10s %10s %10s\n", "points", "N", "rebay s", "CGAL s", "ratio",
+              "rebay B/pt", "CGAL B/pt", "triangles");
+  double t_1e6 = 0, t_1e7 = 0;
+  for (const Case& c : cases) {
+    const Measure ours = in_child("rebay", c.kind, c.n);
+#ifdef REBAY_HAVE_CGAL
+    const Measure peer = in_child("cgal", c.kind, c.n);
+#else
+    const Measure peer{NAN, 0, NAN};
+#endif
+    std::printf("%-14s %9ld %10.3f %10.3f %7.2f %10.1f %10.1f %10ld\n", c.kind, c.n, ours.seconds, peer.seconds,
+                ours.seconds / peer.seconds, ours.bytes_per_point, peer.bytes_per_point, ours.triangles);
+    if (std::string(c.kind) == "uniform" && c.n == 1000000) t_1e6 = ours.seconds;
+    if (std::string(c.kind) == "uniform" && c.n == 10000000) t_1e7 = ours.seconds;
+  }
+  if (t_1e7 > 0) std::printf("t(1e7) / t(1e6) = %.2f\n", t_1e7 / t_1e6);
+  return 0;
+}

@@ -1,0 +1,169 @@
+// Property tests of the Delaunay kernel (issue 2): on random and degenerate inputs, validate()
+// passes with the exact empty-circumcircle check, the hull is convex (checked by validate), Euler's
+// formula holds, and duplicates are reported with the id of the point they repeat.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "delaunay/bowyer_watson.hpp"
+#include "delaunay/delaunay.hpp"
+#include "delaunay/spatial_sort.hpp"
+#include "geometry/predicates.hpp"
+#include "point_sets.hpp"
+
+namespace rebay {
+namespace {
+
+struct Counts {
+  Index real = 0, ghosts = 0, vertices_used = 0;
+};
+
+Counts count(const Triangulation& tri) {
+  Counts c;
+  std::vector<char> used(tri.points.size(), 0);
+  for (Index t = 0; t < tri.num_triangles(); ++t) {
+    if (tri.is_dead(t)) continue;
+    if (tri.is_ghost(t)) {
+      ++c.ghosts;
+    } else {
+      ++c.real;
+    }
+    for (int k = 0; k < 3; ++k)
+      if (tri.vertex(t, k) >= 0) used[tri.vertex(t, k)] = 1;
+  }
+  for (char u : used) c.vertices_used += u;
+  return c;
+}
+
+// Checks everything the issue asks of a Delaunay triangulation of `points`.
+void expect_valid_delaunay(const std::vector<Vec2>& points, Index expected_duplicates = 0) {
+  const DelaunayResult r = delaunay_triangulate(points);
+  ASSERT_EQ(r.dimension, 2);
+  const std::string err = validate(r.tri, {.check_delaunay = true});
+  ASSERT_EQ(err, "") << err;
+  EXPECT_EQ(static_cast<Index>(r.duplicates.size()), expected_duplicates);
+  const Counts c = count(r.tri);
+  // Every distinct point is a vertex; Euler: T = 2V - 2 - H with H hull vertices = ghosts.
+  EXPECT_EQ(c.vertices_used, static_cast<Index>(points.size()) - expected_duplicates);
+  EXPECT_EQ(c.real, 2 * c.vertices_used - 2 - c.ghosts);
+  // Each duplicate points at a vertex with the same coordinates that is in the triangulation.
+  for (auto [dup, orig] : r.duplicates) {
+    EXPECT_EQ(points[dup], points[orig]);
+    EXPECT_NE(dup, orig);
+  }
+}
+
+TEST(Delaunay, RandomPoints10k) {
+  for (unsigned seed : {1u, 2u, 3u}) expect_valid_delaunay(testing::uniform_points(10000, seed));
+}
+
+TEST(Delaunay, RegularGridIsMassivelyCocircular) {
+  expect_valid_delaunay(testing::grid_points(100, 100));
+  expect_valid_delaunay(testing::grid_points(317, 3, 0.1));  // thin grid, inexact spacing
+}
+
+TEST(Delaunay, ExactlyCocircularPoints) {
+  const auto p = testing::integer_cocircular_points(5525);  // 5525 = 5^2 * 13 * 17: many solutions
+  ASSERT_GT(p.size(), 30u);
+  expect_valid_delaunay(p);
+}
+
+TEST(Delaunay, PointsOnACircleWithCentre) {
+  auto p = testing::circle_points(2000);
+  p.emplace_back(0.0, 0.0);
+  expect_valid_delaunay(p);
+}
+
+TEST(Delaunay, CollinearRunsAndOneOffPoint) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < 1000; ++i) p.emplace_back(i * 0.001, 0.0);
+  for (int i = 0; i < 1000; ++i) p.emplace_back(0.5, i * 0.001 + 0.0005);
+  for (int i = 0; i < 500; ++i) p.emplace_back(1.0 + i * 0.003, 1.0 + i * 0.003);  // diagonal
+  expect_valid_delaunay(p);
+  // All collinear but one.
+  std::vector<Vec2> q;
+  for (int i = 0; i < 2000; ++i) q.emplace_back(static_cast<double>(i), 2.0 * i);
+  q.emplace_back(3.0, -7.0);
+  expect_valid_delaunay(q);
+}
+
+TEST(Delaunay, DuplicatesAreReportedNotInserted) {
+  auto p = testing::uniform_points(3000, 7);
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < 500; ++i) p.push_back(p[(i * 37) % n]);
+  p.push_back(p[5]);
+  p.push_back(p[5]);  // a point repeated three times in all
+  expect_valid_delaunay(p, 502);
+}
+
+TEST(Delaunay, ClusteredGaussian) {
+  expect_valid_delaunay(testing::gaussian_clusters(10000, 5, 11));
+}
+
+TEST(Delaunay, SortedInput) {
+  auto p = testing::uniform_points(10000, 5);
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  expect_valid_delaunay(p);
+}
+
+TEST(Delaunay, ExtremeCoordinates) {
+  for (double scale : {1e-150, 1e-30, 1e30, 1e150}) {
+    auto p = testing::uniform_points(500, 3);
+    for (auto& q : p) q *= scale;
+    expect_valid_delaunay(p);
+    auto g = testing::grid_points(20, 20);
+    for (auto& q : g) q *= scale;
+    expect_valid_delaunay(g);
+  }
+}
+
+TEST(Delaunay, DegenerateInputsGiveNoTriangles) {
+  EXPECT_EQ(delaunay_triangulate({}).dimension, 0);
+  EXPECT_EQ(delaunay_triangulate({Vec2(1, 1), Vec2(1, 1)}).dimension, 0);
+  const DelaunayResult r = delaunay_triangulate({Vec2(0, 0), Vec2(1, 1), Vec2(2, 2), Vec2(1, 1)});
+  EXPECT_EQ(r.dimension, 1);
+  EXPECT_EQ(r.tri.num_triangles(), 0);
+  ASSERT_EQ(r.duplicates.size(), 1u);
+  EXPECT_EQ(r.duplicates[0], std::make_pair(Index{3}, Index{1}));
+}
+
+TEST(Delaunay, ValidateCatchesCorruption) {
+  DelaunayResult r = delaunay_triangulate(testing::uniform_points(200, 1));
+  ASSERT_EQ(validate(r.tri, {.check_delaunay = true}), "");
+  Index t = 0;
+  while (!r.tri.is_real(t)) ++t;
+  Triangulation flipped = r.tri;
+  std::swap(flipped.tri2vert[3 * t], flipped.tri2vert[3 * t + 1]);
+  EXPECT_NE(validate(flipped), "");
+  Triangulation broken = r.tri;
+  broken.tri2tri[3 * t] = broken.tri2tri[3 * t + 1];
+  EXPECT_NE(validate(broken), "");
+}
+
+TEST(SpatialSort, BrioIsAPermutation) {
+  const auto p = testing::uniform_points(5000, 9);
+  auto order = brio_order(p);
+  std::set<Index> s(order.begin(), order.end());
+  EXPECT_EQ(s.size(), p.size());
+  EXPECT_EQ(*s.begin(), 0);
+  EXPECT_EQ(*s.rbegin(), static_cast<Index>(p.size()) - 1);
+}
+
+TEST(SpatialSort, HilbertIndexVisitsNeighbours) {
+  // Consecutive Hilbert indices are grid neighbours: the defining property of the curve.
+  const int bits = 5;
+  std::vector<std::pair<std::uint64_t, std::pair<int, int>>> cells;
+  for (int x = 0; x < 32; ++x)
+    for (int y = 0; y < 32; ++y)
+      cells.push_back({hilbert_index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), bits), {x, y}});
+  std::sort(cells.begin(), cells.end());
+  for (std::size_t i = 0; i < cells.size(); ++i) ASSERT_EQ(cells[i].first, i);
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    const int d = std::abs(cells[i].second.first - cells[i - 1].second.first) +
+                  std::abs(cells[i].second.second - cells[i - 1].second.second);
+    EXPECT_EQ(d, 1);
+  }
+}
+
+}  // namespace
+}  // namespace rebay
