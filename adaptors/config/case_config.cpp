@@ -1,0 +1,258 @@
+#include "config/case_config.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "config/toml_params.hpp"
+#include "core/error.hpp"
+#include "io/poly_reader.hpp"
+#include "io/selig_reader.hpp"
+
+namespace rebay {
+
+namespace {
+
+using S = ParamSpec;
+using T = ParamType;
+
+const std::vector<std::string>& section_names() {
+  static const std::vector<std::string> names = {"case",   "geometry", "size",     "mesher",
+                                                 "output", "flow",     "boundary", "solver",
+                                                 "adaptation"};
+  return names;
+}
+
+Vec2 get_vec2(const ParamTable& t, const std::string& key) {
+  const std::vector<double>& v = t.get_doubles(key);
+  if (v.size() != 2) t.fail(key, "expected two numbers [x, y], got " + std::to_string(v.size()));
+  return Vec2(v[0], v[1]);
+}
+Vec2 get_vec2(const ParamTable& t, const std::string& key, const Vec2& fallback) {
+  return t.contains(key) ? get_vec2(t, key) : fallback;
+}
+
+std::vector<std::string> curve_markers(const ParamTable& c, const std::string& name, std::size_t per_edge) {
+  if (c.contains("markers")) {
+    const std::vector<std::string>& m = c.get_strings("markers");
+    if (m.size() != 1 && m.size() != per_edge)
+      c.fail("markers", "give 1 marker or " + std::to_string(per_edge) + " (one per edge), got " +
+                            std::to_string(m.size()));
+    return m;
+  }
+  return {c.get_string("marker", name)};
+}
+
+std::filesystem::path existing_file(const ParamTable& t, const std::string& key, const std::filesystem::path& base) {
+  const std::filesystem::path file = t.get_string(key);
+  const std::filesystem::path path = file.is_absolute() ? file : base / file;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) t.fail(key, "file not found: " + path.string());
+  return path;
+}
+
+// Rotation by angle (degrees, positive = clockwise / nose up) about `origin`, then scaling.
+std::vector<Vec2> place(const std::vector<Vec2>& pts, double chord, const Vec2& origin, double angle_deg) {
+  const double c = std::cos(-angle_deg * M_PI / 180.0), s = std::sin(-angle_deg * M_PI / 180.0);
+  std::vector<Vec2> out;
+  for (const Vec2& p : pts) {
+    const Vec2 q = chord * p;
+    out.push_back(origin + Vec2(c * q.x() - s * q.y(), s * q.x() + c * q.y()));
+  }
+  return out;
+}
+
+BoundaryLoop build_curve(const ParamTable& c, std::size_t index, const std::filesystem::path& base) {
+  static const std::vector<std::string> types = {"polygon", "rectangle", "circle", "ellipse", "naca4", "selig"};
+  const std::string type = c.get_string("type");
+  const std::string name = c.get_string("name", "curve_" + std::to_string(index + 1));
+  std::vector<ParamSpec> specs = {S::required_param("type", T::String, "curve kind"),
+                                  S::optional_param("name", T::String, "curve name"),
+                                  S::optional_param("marker", T::String, "boundary marker"),
+                                  S::optional_param("markers", T::StringList, "markers per edge")};
+  auto add = [&](std::initializer_list<ParamSpec> more) { specs.insert(specs.end(), more); };
+  if (type == "polygon") {
+    add({S::required_param("points", T::DoubleList, "[[x, y], ...]")});
+  } else if (type == "rectangle") {
+    add({S::required_param("lower", T::DoubleList, "[x, y]"), S::required_param("upper", T::DoubleList, "[x, y]")});
+  } else if (type == "circle") {
+    add({S::required_param("center", T::DoubleList, "[x, y]"), S::required_param("radius", T::Double, "radius")});
+  } else if (type == "ellipse") {
+    add({S::required_param("center", T::DoubleList, "[x, y]"), S::required_param("radii", T::DoubleList, "[a, b]"),
+         S::optional_param("angle", T::Double, "rotation in degrees")});
+  } else if (type == "naca4" || type == "selig") {
+    add({type == "naca4" ? S::required_param("digits", T::String, "e.g. \"0012\"")
+                         : S::required_param("file", T::String, "Selig .dat file"),
+         S::optional_param("chord", T::Double, "chord length"), S::optional_param("origin", T::DoubleList, "[x, y]"),
+         S::optional_param("angle", T::Double, "incidence in degrees, nose up")});
+  } else {
+    std::string allowed;
+    for (const auto& t : types) allowed += (allowed.empty() ? "" : ", ") + t;
+    const std::string near = closest_match(type, types);
+    c.fail("type", "unknown curve type '" + type + "'; allowed: " + allowed +
+                       (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  c.validate(specs);
+  try {
+    if (type == "polygon") {
+      const std::vector<double>& v = c.get_doubles("points");
+      if (v.size() % 2 != 0 || v.size() < 6) c.fail("points", "expected at least three rows [x, y]");
+      std::vector<Vec2> pts;
+      for (std::size_t i = 0; i + 1 < v.size(); i += 2) pts.emplace_back(v[i], v[i + 1]);
+      return make_polygon(name, pts, curve_markers(c, name, pts.size()));
+    }
+    if (type == "rectangle") return make_rectangle(name, get_vec2(c, "lower"), get_vec2(c, "upper"), curve_markers(c, name, 4));
+    if (type == "circle") {
+      BoundaryLoop loop = make_circle(name, get_vec2(c, "center"), c.get_positive("radius"));
+      loop.pieces[0].marker = curve_markers(c, name, 1)[0];
+      return loop;
+    }
+    if (type == "ellipse") {
+      const Vec2 r = get_vec2(c, "radii");
+      if (!(r.x() > 0 && r.y() > 0)) c.fail("radii", "both radii must be > 0");
+      BoundaryLoop loop = make_ellipse(name, get_vec2(c, "center"), r.x(), r.y(), c.get_double("angle", 0.0));
+      loop.pieces[0].marker = curve_markers(c, name, 1)[0];
+      return loop;
+    }
+    const double chord = c.get_positive("chord", 1.0);
+    const Vec2 origin = get_vec2(c, "origin", Vec2(0, 0));
+    const double angle = c.get_double("angle", 0.0);
+    BoundaryLoop loop;
+    if (type == "naca4") {
+      loop = make_naca4(name, c.get_string("digits"), chord, origin, angle);
+    } else {
+      const SeligAirfoil foil = read_selig_file(existing_file(c, "file", base));
+      loop = make_closed_curve(name, place(foil.points, chord, origin, angle));
+    }
+    loop.pieces[0].marker = curve_markers(c, name, 1)[0];
+    return loop;
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    // Errors from the curve builders name the curve; add the place in the case file.
+    if (message.find(".toml") != std::string::npos) throw;
+    c.fail_table(message);
+  }
+}
+
+MesherOptions build_mesher(const ParamTable& m) {
+  static const std::vector<ParamSpec> specs = {
+      S::with_default("method", std::int64_t{2}, "1 = Voronoi vertex (section 5), 2 = Voronoi segment (section 6)"),
+      S::with_default("delta", 1.3, "acceptance ratio of section 6.3"),
+      S::with_default("smoothing", true, "Laplacian smoothing (section 7.1)"),
+      S::with_default("smoothing_passes", std::int64_t{3}, "smoothing sweeps"),
+      S::with_default("protection", std::string("constrained"), "constrained | paper"),
+      S::with_default("front_order", std::string("relative"), "relative | circumradius"),
+      S::with_default("max_points", std::int64_t{0}, "refuse meshes with more points (0 = no limit)")};
+  m.validate(specs);
+  MesherOptions o;
+  const std::int64_t method = m.get_integer("method", 2);
+  if (method != 1 && method != 2) m.fail("method", "must be 1 or 2, got " + std::to_string(method));
+  o.method = method == 1 ? MeshMethod::kVoronoiVertex : MeshMethod::kVoronoiSegment;
+  o.delta = m.get_double("delta", 1.3);
+  if (!(o.delta >= 1.0 && o.delta <= 4.0)) m.fail("delta", "must be in [1, 4]");
+  const std::int64_t passes = m.get_integer("smoothing_passes", 3);
+  if (passes < 0 || passes > 100) m.fail("smoothing_passes", "must be in [0, 100]");
+  o.smoothing_passes = m.get_bool("smoothing", true) ? static_cast<int>(passes) : 0;
+  const std::string protection = m.get_string("protection", "constrained");
+  if (protection != "constrained" && protection != "paper") m.fail("protection", "must be \"constrained\" or \"paper\"");
+  o.protection = protection == "paper" ? BoundaryProtection::kDiscardPoint : BoundaryProtection::kConstrainedCavity;
+  const std::string order = m.get_string("front_order", "relative");
+  if (order != "relative" && order != "circumradius") m.fail("front_order", "must be \"relative\" or \"circumradius\"");
+  o.front_order = order == "circumradius" ? FrontOrder::kCircumradius : FrontOrder::kRelativeCircumradius;
+  o.max_points = m.get_integer("max_points", 0);
+  if (o.max_points < 0) m.fail("max_points", "must be >= 0");
+  return o;
+}
+
+OutputOptions build_output(const ParamTable& o, const std::filesystem::path& case_dir) {
+  static const std::vector<ParamSpec> specs = {
+      S::with_default("directory", std::string("output"), "output directory, relative to the case"),
+      S::optional_param("formats", T::StringList, "vtu, su2, msh"),
+      S::with_default("previews", true, "PNG previews")};
+  o.validate(specs);
+  OutputOptions out;
+  const std::filesystem::path dir = o.get_string("directory", "output");
+  out.directory = dir.is_absolute() ? dir : case_dir / dir;
+  if (o.contains("formats")) {
+    out.formats = o.get_strings("formats");
+    for (const std::string& f : out.formats)
+      if (f != "vtu" && f != "su2" && f != "msh") o.fail("formats", "unknown format '" + f + "'; allowed: vtu, su2, msh");
+  }
+  out.previews = o.get_bool("previews", true);
+  return out;
+}
+
+}  // namespace
+
+Domain build_domain(const ParamTable& g, const std::filesystem::path& base_dir) {
+  static const std::vector<ParamSpec> specs = {
+      S::optional_param("boundary", T::TableList, "curves: the first is the outer boundary, the rest holes"),
+      S::optional_param("poly", T::String, "a Triangle .poly file"),
+      S::optional_param("poly_markers", T::Table, "segment marker -> boundary marker name")};
+  g.validate(specs);
+  Domain domain;
+  if (g.contains("poly")) {
+    if (g.contains("boundary")) g.fail("poly", "give either geometry.poly or [[geometry.boundary]] curves, not both");
+    std::map<long long, std::string> names;
+    if (g.contains("poly_markers")) {
+      const ParamTable& pm = g.get_table("poly_markers");
+      for (const auto& e : pm.entries()) {
+        long long id = 0;
+        try {
+          id = std::stoll(e.key);
+        } catch (...) {
+          pm.fail(e.key, "keys must be segment marker numbers, e.g. 1 = \"wall\"");
+        }
+        names[id] = pm.get_string(e.key);
+      }
+    }
+    const std::filesystem::path path = existing_file(g, "poly", base_dir);
+    return poly_to_domain(read_poly_file(path), path.string(), names);
+  }
+  if (!g.contains("boundary")) g.fail_table("needs [[geometry.boundary]] curves or geometry.poly");
+  const auto& curves = g.get_tables("boundary");
+  for (std::size_t i = 0; i < curves.size(); ++i) domain.loops.push_back(build_curve(*curves[i], i, base_dir));
+  return domain;
+}
+
+const ParamTable& CaseConfig::section(const std::string& section_name) const {
+  static const ParamTable empty;
+  return root.contains(section_name) ? root.get_table(section_name) : empty;
+}
+
+std::vector<std::string> known_sections() { return section_names(); }
+
+CaseConfig load_case(const std::filesystem::path& case_dir_or_file) {
+  CaseConfig config;
+  std::error_code ec;
+  const std::filesystem::path given = std::filesystem::absolute(case_dir_or_file, ec);
+  if (std::filesystem::is_directory(given, ec)) {
+    config.directory = given;
+    config.file = given / "case.toml";
+  } else {
+    config.file = given;
+    config.directory = given.parent_path();
+  }
+  REBAY_CHECK(std::filesystem::is_regular_file(config.file, ec),
+              config.file.string() << ": no case file here (a case is a directory with a case.toml)");
+  config.root = parse_toml_file(config.file);
+  const ParamTable& root = config.root;
+  std::vector<ParamSpec> sections;
+  for (const std::string& s : section_names()) sections.push_back(S::optional_param(s, T::Table, s));
+  root.validate(sections);
+
+  const ParamTable& c = config.section("case");
+  c.validate(std::vector<ParamSpec>{S::optional_param("name", T::String, "case name"),
+                                    S::with_default("dimension", std::int64_t{2}, "2 or 3")});
+  config.name = c.get_string("name", config.directory.filename().string());
+  config.dimension = static_cast<int>(c.get_integer("dimension", 2));
+  if (config.dimension != 2 && config.dimension != 3) c.fail("dimension", "must be 2 or 3");
+  if (!root.contains("geometry")) root.fail_table("a case needs a [geometry] section");
+  if (config.dimension == 2) config.domain = build_domain(config.section("geometry"), config.directory);
+  if (!root.contains("size")) root.fail_table("a case needs a [size] section (for example: type = \"uniform\", h = 0.1)");
+  config.size = config.section("size");
+  config.mesher = build_mesher(config.section("mesher"));
+  config.output = build_output(config.section("output"), config.directory);
+  return config;
+}
+
+}  // namespace rebay

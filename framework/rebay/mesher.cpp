@@ -1,0 +1,308 @@
+#include "rebay/mesher.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+
+#include "core/error.hpp"
+#include "geometry/triangle_geometry.hpp"
+#include "rebay/smoothing.hpp"
+#include "rebay/voronoi_point.hpp"
+
+namespace rebay {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Triangle classes of section 6.1 (external triangles are tri.is_exterior()).
+enum class Status : std::uint8_t { kUnset, kAccepted, kActive, kWaiting };
+
+struct HeapEntry {
+  double key;
+  Index t;
+  std::uint32_t version;
+  bool operator<(const HeapEntry& o) const { return key < o.key || (key == o.key && t > o.t); }
+};
+
+class Generator {
+ public:
+  Generator(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options, MesherStats& stats)
+      : mesh_(mesh), tri_(mesh.tri), size_(size), options_(options), stats_(stats), inserter_(tri_) {
+    rule_ = options.protection == BoundaryProtection::kConstrainedCavity ? CavityRule::kStopAtConstraints
+                                                                         : CavityRule::kRejectExterior;
+    std::vector<HeapEntry> storage;
+    storage.reserve(1024);
+    heap_ = std::priority_queue<HeapEntry>(std::less<HeapEntry>(), std::move(storage));
+  }
+
+  void run() {
+    grow();
+    if (options_.method == MeshMethod::kVoronoiVertex) {
+      run_voronoi_vertex();
+    } else {
+      run_voronoi_segment();
+    }
+  }
+
+ private:
+  // The prescribed circumradius f(x) of the paper.
+  double f(const Vec2& x) const {
+    const double h = size_.size(x);
+    REBAY_CHECK(h > 0 && std::isfinite(h), "size field '" << size_.name() << "' gives h = " << h << " at ("
+                                                          << x.x() << ", " << x.y()
+                                                          << "); h must be positive and finite");
+    return circumradius_from_edge_length(h);
+  }
+  const Vec2& vertex_point(Index t, int k) const { return tri_.points[tri_.tri2vert[3 * t + k]]; }
+
+  void grow() {
+    const std::size_t n = static_cast<std::size_t>(tri_.num_triangles());
+    if (status_.size() < n) {
+      status_.resize(n, Status::kUnset);
+      version_.resize(n, 0);
+    }
+  }
+  bool interior(Index t) const { return tri_.is_real(t) && !tri_.is_exterior(t); }
+  void push(Index t, double key) { heap_.push({key, t, version_[t]}); }
+  bool current(const HeapEntry& e) const { return e.t < static_cast<Index>(version_.size()) && version_[e.t] == e.version; }
+
+  // Inserts x as a new vertex; returns false (and leaves no trace) if refused. `must_delete` is the
+  // triangle the point was computed for: a point whose cavity does not contain it has landed
+  // somewhere else (e.g. across a thin hole) and is refused as well.
+  bool try_insert(const Vec2& x, Index must_delete) {
+    if (options_.max_points > 0 && tri_.num_vertices() >= options_.max_points) {
+      REBAY_FAIL("the mesh would exceed " << options_.max_points
+                                          << " points; raise the limit or coarsen the size field");
+    }
+    const Index v = tri_.num_vertices();
+    tri_.points.push_back(x);
+    const Index seed = inserter_.locate(x, must_delete);
+    bool ok = false;
+    if (tri_.is_real(seed) && !tri_.is_exterior(seed)) {
+      const Index* sv = &tri_.tri2vert[3 * seed];
+      const bool duplicate = tri_.points[sv[0]] == x || tri_.points[sv[1]] == x || tri_.points[sv[2]] == x;
+      if (!duplicate && inserter_.find_cavity(x, seed, rule_)) {
+        const auto cavity = inserter_.deleted_triangles();
+        ok = std::find(cavity.begin(), cavity.end(), must_delete) != cavity.end();
+      }
+    }
+    if (!ok) {
+      tri_.points.pop_back();
+      ++stats_.rejected;
+      return false;
+    }
+    for (Index t : inserter_.deleted_triangles()) {
+      ++version_[t];
+      status_[t] = Status::kUnset;
+    }
+    inserter_.retriangulate_cavity(v);
+    mesh_.vert_on_boundary.push_back(0);
+    grow();
+    ++stats_.inserted;
+    if (options_.progress && (stats_.inserted & 0xFFFF) == 0) options_.progress(stats_.inserted);
+    return true;
+  }
+
+  // ---- Method 1, section 5 ----
+  double alpha(Index t, Vec2& centre) const {
+    const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
+    centre = circumcentre(a, b, c);
+    return (centre - a).norm() / f(centre);
+  }
+
+  void run_voronoi_vertex() {
+    Vec2 centre;
+    for (Index t = 0; t < tri_.num_triangles(); ++t) {
+      if (!interior(t)) continue;
+      const double a = alpha(t, centre);
+      if (a >= 1.0) push(t, a);
+    }
+    while (!heap_.empty()) {
+      const HeapEntry e = heap_.top();
+      heap_.pop();
+      if (!current(e) || !interior(e.t)) continue;
+      alpha(e.t, centre);
+      if (!try_insert(centre, e.t)) {
+        ++version_[e.t];  // discarded (section 4): the triangle stays as it is
+        continue;
+      }
+      for (Index t : inserter_.new_triangles()) {
+        const double a = alpha(t, centre);
+        if (a >= 1.0) push(t, a);
+      }
+    }
+  }
+
+  // ---- Method 2, section 6 ----
+  // Is edge k of t on the front: shared with an accepted or an external triangle?
+  bool on_front(Index t, int k) const {
+    const Index n = tri_.tri2tri[3 * t + k];
+    return tri_.is_constrained(t, k) || !interior(n) || status_[n] == Status::kAccepted;
+  }
+
+  double front_key(Index t) const {
+    const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
+    const double rho = circumradius(a, b, c);
+    if (options_.front_order == FrontOrder::kCircumradius) return rho;
+    return rho / f((a + b + c) / 3.0);
+  }
+
+  // Section 6.1: a non-accepted triangle is active when one of its neighbours is accepted or
+  // external, otherwise waiting.
+  void update_activity(Index t) {
+    if (!interior(t) || status_[t] == Status::kAccepted) return;
+    const bool active = on_front(t, 0) || on_front(t, 1) || on_front(t, 2);
+    if (active) {
+      if (status_[t] != Status::kActive) {
+        status_[t] = Status::kActive;
+        ++version_[t];
+        push(t, front_key(t));
+      }
+    } else {
+      if (status_[t] == Status::kActive) ++version_[t];
+      status_[t] = Status::kWaiting;
+    }
+  }
+
+  // Section 6.3: new triangle t (with the new vertex v) is accepted when rho_t / f(M) < delta, M the
+  // midpoint of the edge opposite v. (The transcription prints rho_M / rho_i < delta; NOTES.md.)
+  void classify_new(Index t, Index v) {
+    const int k = tri_.slot_of_vertex(t, v);
+    const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
+    const Vec2 m = 0.5 * (vertex_point(t, next3(k)) + vertex_point(t, prev3(k)));
+    const bool accepted = circumradius(a, b, c) < options_.delta * f(m);
+    status_[t] = accepted ? Status::kAccepted : Status::kWaiting;
+  }
+
+  void accept(Index t) {
+    status_[t] = Status::kAccepted;
+    ++version_[t];
+    for (int k = 0; k < 3; ++k) update_activity(tri_.tri2tri[3 * t + k]);
+  }
+
+  void run_voronoi_segment() {
+    // Section 6, step 3: classify the boundary triangulation's internal triangles.
+    for (Index t = 0; t < tri_.num_triangles(); ++t) {
+      if (!interior(t)) continue;
+      const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
+      status_[t] = circumradius(a, b, c) < options_.delta * f((a + b + c) / 3.0) ? Status::kAccepted
+                                                                                  : Status::kWaiting;
+    }
+    for (Index t = 0; t < tri_.num_triangles(); ++t) update_activity(t);
+
+    while (!heap_.empty()) {
+      const HeapEntry e = heap_.top();
+      heap_.pop();
+      const Index t = e.t;
+      if (!current(e) || status_[t] != Status::kActive) continue;
+      // The shortest edge PQ shared with an accepted or external neighbour.
+      int best = -1;
+      double best_length = INFINITY;
+      for (int k = 0; k < 3; ++k) {
+        if (!on_front(t, k)) continue;
+        const double length = (vertex_point(t, prev3(k)) - vertex_point(t, next3(k))).squaredNorm();
+        if (length < best_length) best_length = length, best = k;
+      }
+      if (best < 0) {  // no longer on the front
+        update_activity(t);
+        continue;
+      }
+      const Vec2& p = vertex_point(t, next3(best));
+      const Vec2& q = vertex_point(t, prev3(best));
+      const Vec2 centre = circumcentre(vertex_point(t, 0), vertex_point(t, 1), vertex_point(t, 2));
+      const double rho_active = (centre - p).norm();
+      const Vec2 pq = q - p;
+      const Vec2 inward = Vec2(-pq.y(), pq.x()).normalized();  // the active triangle is left of p->q
+      const VoronoiPoint x = voronoi_segment_point(p, q, centre, rho_active, inward, f(0.5 * (p + q)));
+      bool inserted = try_insert(x.x, t);
+      if (x.at_voronoi_vertex) ++stats_.fallback_vertex;
+      if (!inserted && !x.at_voronoi_vertex) {
+        inserted = try_insert(centre, t);
+        if (inserted) ++stats_.fallback_vertex;
+      }
+      if (!inserted) {
+        accept(t);  // set aside: the paper discards the point; the triangle stays as it is
+        continue;
+      }
+      // Section 6.3: classify the new triangles, then the activity of them and their neighbours.
+      const Index v = tri_.num_vertices() - 1;
+      const auto fresh = inserter_.new_triangles();
+      for (Index n : fresh) classify_new(n, v);
+      for (Index n : fresh) {
+        update_activity(n);
+        for (int k = 0; k < 3; ++k) update_activity(tri_.tri2tri[3 * n + k]);
+      }
+    }
+  }
+
+  PlanarMesh& mesh_;
+  Triangulation& tri_;
+  const SizeField& size_;
+  const MesherOptions& options_;
+  MesherStats& stats_;
+  BowyerWatson inserter_;
+  CavityRule rule_;
+  std::vector<Status> status_;
+  std::vector<std::uint32_t> version_;
+  std::priority_queue<HeapEntry> heap_;
+};
+
+}  // namespace
+
+MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options) {
+  MesherStats stats;
+  const auto t0 = Clock::now();
+  Generator(mesh, size, options, stats).run();
+  stats.seconds_insert = seconds_since(t0);
+  if (options.smoothing_passes > 0) {
+    const auto t1 = Clock::now();
+    const SmoothingResult s = laplacian_smooth(mesh, options.smoothing_passes, options.flip_after_smoothing);
+    stats.smoothing_moves = s.moves;
+    stats.flips = s.flips;
+    stats.seconds_smooth = seconds_since(t1);
+  }
+  return stats;
+}
+
+PlanarMesh generate_mesh(const Domain& domain, const SizeField& size, const MesherOptions& options,
+                         MesherStats* stats_out) {
+  const auto t0 = Clock::now();
+  PlanarMesh mesh = triangulate_boundary(discretise_boundary(domain, size));
+  const double boundary_seconds = seconds_since(t0);
+  MesherStats stats = generate_interior(mesh, size, options);
+  stats.seconds_boundary = boundary_seconds;
+  stats.recovery_points = mesh.recovery_points;
+  if (stats_out) *stats_out = stats;
+  return mesh;
+}
+
+Mesh2 to_mesh2(const PlanarMesh& mesh) {
+  const Triangulation& tri = mesh.tri;
+  Mesh2 out;
+  std::vector<Index> old2new(tri.points.size(), kNone);
+  for (Index t = 0; t < tri.num_triangles(); ++t) {
+    if (!tri.is_real(t) || tri.is_exterior(t)) continue;
+    for (int k = 0; k < 3; ++k) {
+      Index& id = old2new[tri.tri2vert[3 * t + k]];
+      if (id == kNone) {
+        id = out.num_points();
+        out.points.push_back(tri.points[tri.tri2vert[3 * t + k]]);
+      }
+      out.tri2vert.push_back(id);
+    }
+  }
+  out.marker_names = mesh.boundary.marker_names;
+  for (const BoundaryEdge& e : mesh.boundary.edges) {
+    out.bedge2vert.push_back(old2new[e.a]);
+    out.bedge2vert.push_back(old2new[e.b]);
+    out.bedge2marker.push_back(mesh.boundary.marker_of(e));
+  }
+  return out;
+}
+
+}  // namespace rebay

@@ -1,0 +1,21 @@
+// Laplacian smoothing (paper section 7.1: "slightly repositioning all mesh points using a standard
+// mesh smoothing"): each interior vertex moves to the mean of its neighbours, but only if no
+// triangle of its star would turn (exact orient2d); otherwise it tries half the move, then stays.
+// Boundary vertices do not move, so they stay on their curves.
+#pragma once
+
+#include <cstdint>
+
+#include "rebay/boundary_triangulation.hpp"
+
+namespace rebay {
+
+struct SmoothingResult {
+  std::int64_t moves = 0;
+  std::int64_t flips = 0;
+};
+
+// `passes` sweeps; with `flip`, the Delaunay property is restored by edge flips after each sweep.
+SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip);
+
+}  // namespace rebay

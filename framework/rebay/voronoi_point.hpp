@@ -1,0 +1,48 @@
+// Paper section 6.2: where to put the new point on the Voronoi segment of edge PQ.
+//
+// P, Q: the edge shared by the active triangle and an accepted (or external) neighbour; C_A: the
+// active triangle's circumcentre; rho_M = f(M), the prescribed circumradius at the midpoint M.
+// With p = |PQ| / 2 and q = |C_A M| the paper limits rho_M to
+//     rho_hat = min( max(rho_M, p), (p^2 + q^2) / (2 q) )        (NOTES.md: the lost comma)
+// and places X = M + d e with d = rho_hat + sqrt(rho_hat^2 - p^2), e the unit normal of PQ pointing
+// into the active triangle. An equilateral target (rho = 2p / sqrt 3) gives d = sqrt(3) p.
+// The limit keeps X on the segment only while q >= p; when the Voronoi segment is shorter than
+// that ("S too short with respect to |PQ|", end of 6.2) X is the Voronoi vertex C_A itself, as in
+// method 1. We also never go beyond C_A (X stays inside the active triangle's circumcircle, which
+// the paper's argument needs); if C_A lies on the far side of PQ (an obtuse active triangle) X
+// goes halfway to the far side of the circumcircle along e.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/types.hpp"
+
+namespace rebay {
+
+struct VoronoiPoint {
+  Vec2 x;
+  bool at_voronoi_vertex;  // the fallback to C_A was taken
+};
+
+// `inward` is the unit normal of PQ pointing into the active triangle; rho_active its circumradius.
+inline VoronoiPoint voronoi_segment_point(const Vec2& p_pt, const Vec2& q_pt, const Vec2& centre,
+                                          double rho_active, const Vec2& inward, double rho_m) {
+  const Vec2 m = 0.5 * (p_pt + q_pt);
+  const double p = 0.5 * (q_pt - p_pt).norm();
+  const double q = (centre - m).dot(inward);  // signed: > 0 when C_A is on the active side
+  if (q <= 0) {
+    // The Voronoi segment does not reach the active side.
+    const double limit = 0.5 * (q + rho_active);
+    const double rho_hat = std::max(rho_m, p);
+    const double d = rho_hat + std::sqrt(std::max(rho_hat * rho_hat - p * p, 0.0));
+    return {m + std::min(d, limit) * inward, false};
+  }
+  if (q < p) return {centre, true};
+  const double rho_hat = std::min(std::max(rho_m, p), (p * p + q * q) / (2.0 * q));
+  const double d = rho_hat + std::sqrt(std::max(rho_hat * rho_hat - p * p, 0.0));
+  if (d >= q) return {centre, true};
+  return {m + d * inward, false};
+}
+
+}  // namespace rebay
