@@ -1,0 +1,130 @@
+#include "io/mesh_formats.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "core/error.hpp"
+#include "io/gmsh_reader.hpp"
+#include "io/gmsh_writer.hpp"
+#include "io/su2_reader.hpp"
+#include "io/su2_writer.hpp"
+#include "vtk/vtu_reader.hpp"
+#include "vtk/vtu_writer.hpp"
+
+namespace rebay {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+template <class Mesh>
+void write_any(const std::filesystem::path& path, const Mesh& mesh, const MeshFields& fields,
+               std::optional<MeshFormat> format) {
+  switch (format ? *format : mesh_format_from_extension(path)) {
+    case MeshFormat::Vtu: write_vtu(path, mesh, fields); break;
+    case MeshFormat::Su2: write_su2(path, mesh); break;
+    case MeshFormat::Gmsh: write_gmsh(path, mesh, fields); break;
+    case MeshFormat::GmshBinary: write_gmsh(path, mesh, fields, GmshWriteOptions{true, "domain"}); break;
+  }
+}
+
+}  // namespace
+
+MeshFormat parse_mesh_format(std::string_view name) {
+  const std::string n = lower(name);
+  if (n == "vtu") return MeshFormat::Vtu;
+  if (n == "su2") return MeshFormat::Su2;
+  if (n == "msh" || n == "gmsh" || n == "msh41") return MeshFormat::Gmsh;
+  if (n == "msh-binary" || n == "gmsh-binary" || n == "msh41-binary") return MeshFormat::GmshBinary;
+  REBAY_FAIL("unknown mesh format '" << name << "'; known formats: vtu, su2, msh, msh-binary");
+}
+
+MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
+  const std::string ext = lower(path.extension().string());
+  if (ext == ".vtu") return MeshFormat::Vtu;
+  if (ext == ".su2") return MeshFormat::Su2;
+  if (ext == ".msh") return MeshFormat::Gmsh;
+  REBAY_FAIL("'" << path.string() << "': cannot tell the mesh format from the extension '" << ext
+                 << "'; use .vtu, .su2 or .msh (or name the format)");
+}
+
+std::string mesh_format_extension(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Vtu: return ".vtu";
+    case MeshFormat::Su2: return ".su2";
+    case MeshFormat::Gmsh:
+    case MeshFormat::GmshBinary: return ".msh";
+  }
+  return "";
+}
+
+std::string mesh_format_name(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Vtu: return "vtu";
+    case MeshFormat::Su2: return "su2";
+    case MeshFormat::Gmsh: return "msh";
+    case MeshFormat::GmshBinary: return "msh-binary";
+  }
+  return "";
+}
+
+void write_mesh(const std::filesystem::path& path, const Mesh2& mesh, const MeshFields& fields,
+                std::optional<MeshFormat> format) {
+  write_any(path, mesh, fields, format);
+}
+
+void write_mesh(const std::filesystem::path& path, const Mesh3& mesh, const MeshFields& fields,
+                std::optional<MeshFormat> format) {
+  write_any(path, mesh, fields, format);
+}
+
+void write_mesh(const std::filesystem::path& path, const MeshData& data, std::optional<MeshFormat> format) {
+  if (data.dim == 3) write_any(path, data.mesh3, data.fields, format);
+  else write_any(path, data.mesh2, data.fields, format);
+}
+
+MeshData read_mesh(const std::filesystem::path& path) {
+  MeshData out;
+  switch (mesh_format_from_extension(path)) {
+    case MeshFormat::Vtu: {
+      VtuMesh v = read_vtu(path);
+      out.dim = v.dim;
+      out.mesh2 = std::move(v.mesh2);
+      out.mesh3 = std::move(v.mesh3);
+      out.fields = std::move(v.fields);
+      break;
+    }
+    case MeshFormat::Su2: {
+      Su2Mesh s = read_su2(path);
+      out.dim = s.dim;
+      out.mesh2 = std::move(s.mesh2);
+      out.mesh3 = std::move(s.mesh3);
+      break;
+    }
+    case MeshFormat::Gmsh:
+    case MeshFormat::GmshBinary: {
+      const GmshMesh msh = read_gmsh(path);
+      if (!msh.tets.elem2vert.empty()) {
+        out.dim = 3;
+        out.mesh3 = gmsh_to_mesh3(msh, &out.fields);
+      } else {
+        out.dim = 2;
+        out.mesh2 = gmsh_to_mesh2(msh, &out.fields);
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+void convert_mesh(const std::filesystem::path& in, const std::filesystem::path& out,
+                  std::optional<MeshFormat> format) {
+  const MeshFormat target = format ? *format : mesh_format_from_extension(out);  // fail before reading
+  write_mesh(out, read_mesh(in), target);
+}
+
+}  // namespace rebay
