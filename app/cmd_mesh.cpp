@@ -28,6 +28,7 @@ int run_mesh(const MeshArgs& args) {
   std::filesystem::path base_dir, out_dir;
   MesherOptions options;
   std::vector<std::string> formats{"vtu"};
+  bool previews = true;
   if (input.extension() == ".poly") {
     REBAY_CHECK(args.size > 0, "rebay mesh " << args.input << ": give the edge length with --size H (H > 0)");
     domain = poly_to_domain(read_poly_file(input), input.string());
@@ -43,13 +44,14 @@ int run_mesh(const MeshArgs& args) {
     base_dir = config.directory;
     options = config.mesher;
     formats = config.output.formats;
+    previews = config.output.previews;
     out_dir = args.output.empty() ? config.output.directory : std::filesystem::path(args.output);
   }
   if (!args.formats.empty()) formats = args.formats;
   const MeshedDomain meshed = mesh_domain(domain, size_table, base_dir, options, args.max_cells);
   std::string err = validate(meshed.mesh.tri);
   REBAY_CHECK(err.empty(), "internal: the mesh failed validation: " << err);
-  write_mesh_outputs(out_dir, meshed, formats);
+  write_mesh_outputs(out_dir, meshed, formats, previews);
   std::printf("%s\n  -> %s\n", mesh_summary(meshed).c_str(), (out_dir / "mesh.vtu").string().c_str());
   return 0;
 }

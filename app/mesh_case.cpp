@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "io/mesh_formats.hpp"
+#include "preview/mesh_png.hpp"
 #include "size/cell_estimate.hpp"
 #include "size/register_size_fields.hpp"
 #include "terminal.hpp"
@@ -66,7 +67,7 @@ MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, con
 }
 
 void write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain& meshed,
-                        const std::vector<std::string>& formats) {
+                        const std::vector<std::string>& formats, bool previews) {
   std::filesystem::create_directories(out_dir);
   MeshFields fields;
   fields.cell_fields.push_back(Field::scalar("quality", triangle_sigma(meshed.mesh2)));
@@ -80,6 +81,11 @@ void write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain
     } else {
       write_mesh(path, meshed.mesh2, fields);
     }
+  }
+  if (previews) {
+    PreviewOptions preview;
+    preview.title = std::to_string(meshed.mesh2.num_triangles()) + " triangles";
+    write_mesh_png(out_dir / "mesh.png", meshed.mesh2, preview);
   }
   atomic_write_stream(out_dir / "quality.json", [&](std::ostream& out) { out << quality_json(meshed.quality); });
 }
