@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -30,6 +31,9 @@ class SizeField {
   }
   // The provider's registered name ("uniform", "background_mesh", ...).
   virtual std::string name() const = 0;
+  // An upper bound of |h(x) - h(y)| / |x - y| over the plane, or infinity when unknown. Gradation
+  // (size/gradation.hpp) is skipped for a field whose bound is already within the requested g.
+  virtual double lipschitz_bound() const { return std::numeric_limits<double>::infinity(); }
 };
 
 using SizeFieldPtr = std::shared_ptr<const SizeField>;
@@ -40,6 +44,7 @@ class UniformSizeField final : public SizeField {
   explicit UniformSizeField(double h) : h_(h) {}
   double size(const Vec2&) const override { return h_; }
   std::string name() const override { return "uniform"; }
+  double lipschitz_bound() const override { return 0.0; }
   double h() const { return h_; }
 
  private:
