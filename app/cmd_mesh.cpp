@@ -6,7 +6,8 @@
 #include "config/case_config.hpp"
 #include "core/error.hpp"
 #include "io/poly_reader.hpp"
-#include "mesh_case.hpp"
+#include "pipeline/mesh_case.hpp"
+#include "terminal.hpp"
 #include "size/cell_estimate.hpp"
 
 namespace rebay::app {
@@ -48,7 +49,10 @@ int run_mesh(const MeshArgs& args) {
     out_dir = args.output.empty() ? config.output.directory : std::filesystem::path(args.output);
   }
   if (!args.formats.empty()) formats = args.formats;
+  Progress progress("meshing");
+  options.progress = [&progress](std::int64_t points) { progress.update(std::to_string(points) + " points"); };
   const MeshedDomain meshed = mesh_domain(domain, size_table, base_dir, options, args.max_cells);
+  progress.finish();
   std::string err = validate(meshed.mesh.tri);
   REBAY_CHECK(err.empty(), "internal: the mesh failed validation: " << err);
   write_mesh_outputs(out_dir, meshed, formats, previews);

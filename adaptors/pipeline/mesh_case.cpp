@@ -1,5 +1,6 @@
-#include "mesh_case.hpp"
+#include "pipeline/mesh_case.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <sstream>
 
@@ -8,10 +9,9 @@
 #include "preview/mesh_png.hpp"
 #include "size/cell_estimate.hpp"
 #include "size/register_size_fields.hpp"
-#include "terminal.hpp"
 #include "vtk/vtu_writer.hpp"
 
-namespace rebay::app {
+namespace rebay {
 
 SizeFieldContext size_context(const Domain& domain, const std::filesystem::path& base_dir) {
   SizeFieldContext context;
@@ -39,7 +39,7 @@ SizeFieldRegistry make_registry() {
 }
 
 MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, const std::filesystem::path& base_dir,
-                         MesherOptions options, double max_cells) {
+                         const MesherOptions& options, double max_cells) {
   MeshedDomain out;
   const SizeFieldRegistry registry = make_registry();
   const SizeFieldContext context = size_context(domain, base_dir);
@@ -55,12 +55,9 @@ MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, con
     loops.push_back(std::move(polygon));
   }
   check_predicted_cell_count(*out.size, *context.domain_box, loops, max_cells);
-  Progress progress("meshing");
-  options.progress = [&progress](std::int64_t points) { progress.update(std::to_string(points) + " points"); };
   const auto t0 = std::chrono::steady_clock::now();
   out.mesh = generate_mesh(domain, *out.size, options, &out.stats);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  progress.finish();
   out.mesh2 = to_mesh2(out.mesh);
   out.quality = measure_quality(out.mesh2, out.size.get());
   return out;
@@ -102,4 +99,4 @@ std::string mesh_summary(const MeshedDomain& m) {
   return line;
 }
 
-}  // namespace rebay::app
+}  // namespace rebay

@@ -12,7 +12,7 @@
 #include "rebay/mesher.hpp"
 #include "size/registry.hpp"
 
-namespace rebay::app {
+namespace rebay {
 
 struct MeshedDomain {
   PlanarMesh mesh;
@@ -29,8 +29,9 @@ SizeFieldContext size_context(const Domain& domain, const std::filesystem::path&
 // A registry with every built-in provider (and the plug-ins the case loads through them).
 SizeFieldRegistry make_registry();
 
+// options.progress, if set, is called as points are inserted.
 MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, const std::filesystem::path& base_dir,
-                         MesherOptions options, double max_cells);
+                         const MesherOptions& options, double max_cells);
 
 // Writes OUT_DIR/mesh.vtu (cell data quality, point data boundary_marker), OUT_DIR/quality.json and
 // the extra formats asked for (su2, msh), and with `previews` a PNG picture (mesh.png).
@@ -39,4 +40,4 @@ void write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain
 
 std::string mesh_summary(const MeshedDomain& meshed);
 
-}  // namespace rebay::app
+}  // namespace rebay
