@@ -95,8 +95,9 @@ SizeFieldPtr read_vdb_size_field(const std::filesystem::path& file, const std::s
     REBAY_FAIL("cannot read the grid file '" << file.string() << "': " << e.what());
   }
   if (!base->isType<openvdb::FloatGrid>())
-    REBAY_FAIL("the grid '" << grid_name << "' in '" << file.string() << "' is a " << base->type()
-                            << " grid; a FloatGrid (\"Tree_float_5_4_3\") of sizes is needed");
+    REBAY_FAIL("the grid '" << grid_name << "' in '" << file.string() << "' holds "
+                            << base->valueType() << " values (" << base->type()
+                            << "); a FloatGrid (float values) of sizes is needed");
   openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   check_values(*grid, file);
   return std::make_shared<VdbSizeField>(grid);

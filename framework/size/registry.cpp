@@ -146,7 +146,8 @@ void check_size_field_on_box(const SizeField& field, const Box2& box, const Para
   for (std::size_t k = 0; k < xs.size(); ++k) {
     if (hs[k] > 0.0 && std::isfinite(hs[k])) continue;
     std::ostringstream message;
-    message << "the size field '" << field.name() << "' is " << hs[k] << " at (" << xs[k].x()
+    message << "the size field '" << field.name() << "' is "
+            << (std::isnan(hs[k]) ? std::string("NaN") : to_string(ParamValue(hs[k]))) << " at (" << xs[k].x()
             << ", " << xs[k].y()
             << ") in the domain's bounding box; a size must be positive and finite everywhere";
     if (key.empty()) where.fail_table(message.str());
