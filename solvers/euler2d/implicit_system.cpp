@@ -1,0 +1,155 @@
+#include "euler2d/implicit_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
+#include "core/error.hpp"
+#include "euler2d/block_ilu.hpp"
+#include "euler2d/flux_jacobian.hpp"
+
+namespace rebay::euler2d {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+struct ImplicitSystem::Impl {
+  BlockPattern pattern;
+  std::vector<Block> blocks;            // the Jacobian, block CSR over pattern
+  std::vector<Index> pos_ab, pos_ba;    // per edge: block (a, b) and (b, a)
+  SparseMatrix a;                       // the same matrix in scalar CSR, for Eigen's solvers
+  Eigen::BiCGSTAB<SparseMatrix, BlockIlu0> bicgstab_ilu0;
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut;
+  Eigen::VectorXd x, b;
+};
+
+ImplicitSystem::ImplicitSystem() : impl_(std::make_unique<Impl>()) {}
+ImplicitSystem::~ImplicitSystem() = default;
+ImplicitSystem::ImplicitSystem(ImplicitSystem&&) noexcept = default;
+ImplicitSystem& ImplicitSystem::operator=(ImplicitSystem&&) noexcept = default;
+
+void ImplicitSystem::setup(const DualMesh& d) {
+  Impl& m = *impl_;
+  const Index nv = d.num_vertices, ne = d.num_edges();
+  BlockPattern& p = m.pattern;
+  p.row_ptr.assign(static_cast<std::size_t>(nv) + 1, 0);
+  p.col.clear();
+  p.diag.resize(nv);
+  std::vector<Index> row;
+  for (Index v = 0; v < nv; ++v) {
+    row.assign(1, v);
+    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k)
+      row.push_back(d.other(d.vert2edge[k], v));
+    std::sort(row.begin(), row.end());
+    p.diag[v] = p.row_ptr[v] + static_cast<Index>(std::lower_bound(row.begin(), row.end(), v) - row.begin());
+    p.col.insert(p.col.end(), row.begin(), row.end());
+    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
+  }
+  auto position = [&](Index r, Index c) {
+    return static_cast<Index>(std::lower_bound(p.col.begin() + p.row_ptr[r], p.col.begin() + p.row_ptr[r + 1], c) -
+                              p.col.begin());
+  };
+  m.pos_ab.resize(ne);
+  m.pos_ba.resize(ne);
+  for (Index e = 0; e < ne; ++e) {
+    const Index a = d.edge2vert[2 * e], b = d.edge2vert[2 * e + 1];
+    m.pos_ab[e] = position(a, b);
+    m.pos_ba[e] = position(b, a);
+  }
+  m.blocks.assign(p.col.size(), Block::Zero());
+
+  // Scalar pattern: row 4r+k holds columns 4c..4c+3 of each block column c of block row r.
+  const int n = 4 * nv;
+  m.a = SparseMatrix(n, n);
+  Eigen::VectorXi per_row(n);
+  for (Index v = 0; v < nv; ++v)
+    for (int k = 0; k < 4; ++k) per_row[4 * v + k] = 4 * (p.row_ptr[v + 1] - p.row_ptr[v]);
+  m.a.reserve(per_row);
+  for (Index v = 0; v < nv; ++v)
+    for (int k = 0; k < 4; ++k)
+      for (Index q = p.row_ptr[v]; q < p.row_ptr[v + 1]; ++q)
+        for (int l = 0; l < 4; ++l) m.a.insert(4 * v + k, 4 * p.col[q] + l) = 0.0;
+  m.a.makeCompressed();
+  m.x.setZero(n);
+  m.b.setZero(n);
+}
+
+void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, const std::vector<State>& u,
+                              const std::vector<State>& w, const std::vector<double>& diag,
+                              const Executor& ex) {
+  Impl& m = *impl_;
+  const FluxParams& fp = op.flux_params();
+  const FluxScheme scheme = op.scheme();
+  // Off-diagonal blocks: R_a += F_e, R_b -= F_e, so dR_a/dU_b = dF/dU_r and dR_b/dU_a = -dF/dU_l.
+  ex.for_chunks(d.num_edges(), [&](Index begin, Index end) {
+    Block dl, dr;
+    for (Index e = begin; e < end; ++e) {
+      const Index a = d.edge2vert[2 * e], b = d.edge2vert[2 * e + 1];
+      numerical_flux_jacobians(scheme, u[a], u[b], w[a], w[b], d.edge_normal[e], fp, dl, dr);
+      m.blocks[m.pos_ab[e]] = dr;
+      m.blocks[m.pos_ba[e]] = -dl;
+    }
+  });
+  // Diagonal blocks: dR_i/dU_i = -(sum of the off-diagonal blocks of column i) + boundary terms
+  // + |C_i|/dt_i I; gathered per vertex in edge order. Then the scalar copy of the block row.
+  const BlockPattern& p = m.pattern;
+  ex.for_chunks(d.num_vertices, [&](Index begin, Index end) {
+    for (Index v = begin; v < end; ++v) {
+      Block sum = diag[v] * Block::Identity();
+      for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) {
+        const Index e = d.vert2edge[k];
+        sum -= m.blocks[d.edge2vert[2 * e] == v ? m.pos_ba[e] : m.pos_ab[e]];
+      }
+      for (Index k = d.vert2bface_offset[v]; k < d.vert2bface_offset[v + 1]; ++k) {
+        const Index f = d.vert2bface[k];
+        sum += boundary_flux_jacobian(op.bface_kind()[f], u[v], w[v], op.free_stream(), d.bface_normal[f],
+                                      fp.gamma);
+      }
+      m.blocks[p.diag[v]] = sum;
+    }
+  });
+  ex.for_chunks(d.num_vertices, [&](Index begin, Index end) {
+    for (Index v = begin; v < end; ++v)
+      for (int k = 0; k < 4; ++k) {
+        double* out = m.a.valuePtr() + m.a.outerIndexPtr()[4 * v + k];
+        for (Index q = p.row_ptr[v]; q < p.row_ptr[v + 1]; ++q)
+          for (int l = 0; l < 4; ++l) *out++ = m.blocks[q](k, l);
+      }
+  });
+}
+
+LinearSolveReport ImplicitSystem::solve(const std::vector<State>& rhs, std::vector<State>& du,
+                                        const EulerOptions& o) {
+  Impl& m = *impl_;
+  const auto n = static_cast<Eigen::Index>(4 * rhs.size());
+  for (Eigen::Index i = 0; i < n; ++i) m.b[i] = rhs[static_cast<std::size_t>(i / 4)][i % 4];
+  LinearSolveReport report;
+  auto run = [&](auto& solver) {
+    solver.setMaxIterations(o.linear_max_iterations);
+    solver.setTolerance(o.linear_tolerance);
+    solver.compute(m.a);
+    if (solver.info() != Eigen::Success) {
+      report.finite = false;
+      return;
+    }
+    m.x = solver.solve(m.b);
+    report.iterations = static_cast<int>(solver.iterations());
+    report.relative_residual = solver.error();
+    report.finite = m.x.allFinite();
+  };
+  if (o.preconditioner == Preconditioner::block_ilu0) {
+    m.bicgstab_ilu0.preconditioner().factorize_blocks(m.pattern, m.blocks);
+    run(m.bicgstab_ilu0);
+  } else {
+    m.bicgstab_ilut.preconditioner().setDroptol(o.ilut_drop_tolerance);
+    m.bicgstab_ilut.preconditioner().setFillfactor(o.ilut_fill_factor);
+    run(m.bicgstab_ilut);
+  }
+  if (!report.finite) return report;
+  du.resize(rhs.size());
+  for (Eigen::Index i = 0; i < n; ++i) du[static_cast<std::size_t>(i / 4)][i % 4] = m.x[i];
+  return report;
+}
+
+}  // namespace rebay::euler2d

@@ -1,0 +1,45 @@
+// The linear system of one backward-Euler pseudo-time step,
+//   (|C_i| / dt_i I + dR1/dU) dU = -R,
+// with R the (second-order) residual and R1 the first-order residual, whose Jacobian is assembled
+// in 4x4 blocks on the edge graph and solved by Eigen's BiCGSTAB preconditioned with IncompleteLUT.
+// Off-diagonal blocks are written per edge (each block has one writer); a diagonal block is the
+// negated sum of its column's off-diagonal blocks plus the boundary Jacobians and |C_i| / dt_i,
+// gathered per vertex in a fixed order: deterministic for any thread count.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "euler2d/dual_mesh.hpp"
+#include "euler2d/euler_options.hpp"
+#include "euler2d/executor.hpp"
+#include "euler2d/residual.hpp"
+
+namespace rebay::euler2d {
+
+struct LinearSolveReport {
+  int iterations = 0;
+  double relative_residual = 0.0;
+  bool finite = true;
+};
+
+class ImplicitSystem {
+ public:
+  ImplicitSystem();
+  ~ImplicitSystem();
+  ImplicitSystem(ImplicitSystem&&) noexcept;
+  ImplicitSystem& operator=(ImplicitSystem&&) noexcept;
+
+  void setup(const DualMesh& dual);
+  // u, w: conservative and primitive nodal states; diag[i] = |C_i| / dt_i.
+  void assemble(const DualMesh& dual, const SpatialOperator& op, const std::vector<State>& u,
+                const std::vector<State>& w, const std::vector<double>& diag, const Executor& ex);
+  LinearSolveReport solve(const std::vector<State>& rhs, std::vector<State>& du,
+                          const EulerOptions& options);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rebay::euler2d
