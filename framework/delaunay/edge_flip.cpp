@@ -39,31 +39,52 @@ bool flip_edge(Triangulation& tri, Index t, int k) {
 }
 
 std::int64_t restore_delaunay(Triangulation& tri, const std::vector<Index>& seeds) {
-  std::vector<Index> stack;
-  if (seeds.empty()) {
-    for (Index t = 0; t < tri.num_triangles(); ++t)
-      if (tri.is_real(t) && !tri.is_exterior(t)) stack.push_back(t);
-  } else {
-    stack = seeds;
-  }
   std::int64_t flips = 0;
   const std::int64_t max_flips = 64 * static_cast<std::int64_t>(tri.num_triangles()) + 1000;
-  while (!stack.empty() && flips < max_flips) {
-    const Index t = stack.back();
-    stack.pop_back();
-    if (!tri.is_real(t) || tri.is_exterior(t)) continue;
+  auto flippable = [&](Index t) { return tri.is_real(t) && !tri.is_exterior(t); };
+  // Flips edge k of t if it is not locally Delaunay; returns whether it flipped.
+  auto fix_edge = [&](Index t, int k) {
+    if (tri.is_constrained(t, k)) return false;
+    const Index n = tri.tri2tri[3 * t + k];
+    if (!flippable(n)) return false;
+    const Index d = tri.tri2vert[3 * n + tri.slot_of_neighbour(n, t)];
+    const Index* v = &tri.tri2vert[3 * t];
+    if (incircle(tri.points[v[0]], tri.points[v[1]], tri.points[v[2]], tri.points[d]) <= 0) return false;
+    return flip_edge(tri, t, k);
+  };
+  std::vector<Index> stack;
+  // After a flip, the four outer edges of the two triangles may have become non-Delaunay.
+  auto drain = [&] {
+    while (!stack.empty() && flips < max_flips) {
+      const Index t = stack.back();
+      stack.pop_back();
+      if (!flippable(t)) continue;
+      for (int k = 0; k < 3; ++k) {
+        if (fix_edge(t, k)) {
+          ++flips;
+          stack.push_back(t);
+          stack.push_back(tri.tri2tri[3 * t + 1]);  // the new neighbour across the flipped diagonal
+          break;
+        }
+      }
+    }
+  };
+  if (!seeds.empty()) {
+    stack = seeds;
+    drain();
+    return flips;
+  }
+  // Every edge once: from the triangle with the smaller slot.
+  for (Index t = 0; t < tri.num_triangles() && flips < max_flips; ++t) {
+    if (!flippable(t)) continue;
     for (int k = 0; k < 3; ++k) {
-      if (tri.is_constrained(t, k)) continue;
-      const Index n = tri.tri2tri[3 * t + k];
-      if (!tri.is_real(n) || tri.is_exterior(n)) continue;
-      const Index d = tri.tri2vert[3 * n + tri.slot_of_neighbour(n, t)];
-      const Index* v = &tri.tri2vert[3 * t];
-      if (incircle(tri.points[v[0]], tri.points[v[1]], tri.points[v[2]], tri.points[d]) <= 0) continue;
-      if (flip_edge(tri, t, k)) {
+      if (tri.tri2tri[3 * t + k] < t) continue;
+      if (fix_edge(t, k)) {
         ++flips;
         stack.push_back(t);
-        stack.push_back(n);
-        break;
+        stack.push_back(tri.tri2tri[3 * t + 1]);
+        drain();
+        break;  // t changed: its edges were re-examined by drain()
       }
     }
   }

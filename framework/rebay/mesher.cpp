@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <queue>
 
 #include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
+#include "rebay/front_queue.hpp"
 #include "rebay/smoothing.hpp"
 #include "rebay/voronoi_point.hpp"
 
@@ -19,15 +19,11 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Triangle classes of section 6.1 (external triangles are tri.is_exterior()).
-enum class Status : std::uint8_t { kUnset, kAccepted, kActive, kWaiting };
+// Triangle classes of section 6.1, one byte per slot. External triangles (and ghosts) are kExterior
+// here as well as flagged in the triangulation: the front tests read only this dense array, not the
+// neighbours' vertex arrays, which are cold in memory behind the front.
+enum class Status : std::uint8_t { kUnset, kExterior, kAccepted, kActive, kWaiting };
 
-struct HeapEntry {
-  double key;
-  Index t;
-  std::uint32_t version;
-  bool operator<(const HeapEntry& o) const { return key < o.key || (key == o.key && t > o.t); }
-};
 
 class Generator {
  public:
@@ -35,13 +31,12 @@ class Generator {
       : mesh_(mesh), tri_(mesh.tri), size_(size), options_(options), stats_(stats), inserter_(tri_) {
     rule_ = options.protection == BoundaryProtection::kConstrainedCavity ? CavityRule::kStopAtConstraints
                                                                          : CavityRule::kRejectExterior;
-    std::vector<HeapEntry> storage;
-    storage.reserve(1024);
-    heap_ = std::priority_queue<HeapEntry>(std::less<HeapEntry>(), std::move(storage));
   }
 
   void run() {
     grow();
+    for (Index t = 0; t < tri_.num_triangles(); ++t)
+      status_[t] = tri_.is_dead(t) ? Status::kUnset : interior(t) ? Status::kWaiting : Status::kExterior;
     if (options_.method == MeshMethod::kVoronoiVertex) {
       run_voronoi_vertex();
     } else {
@@ -64,12 +59,11 @@ class Generator {
     const std::size_t n = static_cast<std::size_t>(tri_.num_triangles());
     if (status_.size() < n) {
       status_.resize(n, Status::kUnset);
-      version_.resize(n, 0);
+      rho_.resize(n, 0.0);
+      key_.resize(n, 0.0);
     }
   }
   bool interior(Index t) const { return tri_.is_real(t) && !tri_.is_exterior(t); }
-  void push(Index t, double key) { heap_.push({key, t, version_[t]}); }
-  bool current(const HeapEntry& e) const { return e.t < static_cast<Index>(version_.size()) && version_[e.t] == e.version; }
 
   // Inserts x as a new vertex; returns false (and leaves no trace) if refused. `must_delete` is the
   // triangle the point was computed for: a point whose cavity does not contain it has landed
@@ -97,7 +91,7 @@ class Generator {
       return false;
     }
     for (Index t : inserter_.deleted_triangles()) {
-      ++version_[t];
+      queue_.erase(t);
       status_[t] = Status::kUnset;
     }
     inserter_.retriangulate_cavity(v);
@@ -120,20 +114,15 @@ class Generator {
     for (Index t = 0; t < tri_.num_triangles(); ++t) {
       if (!interior(t)) continue;
       const double a = alpha(t, centre);
-      if (a >= 1.0) push(t, a);
+      if (a >= 1.0) queue_.push(t, a);
     }
-    while (!heap_.empty()) {
-      const HeapEntry e = heap_.top();
-      heap_.pop();
-      if (!current(e) || !interior(e.t)) continue;
-      alpha(e.t, centre);
-      if (!try_insert(centre, e.t)) {
-        ++version_[e.t];  // discarded (section 4): the triangle stays as it is
-        continue;
-      }
+    while (!queue_.empty()) {
+      const Index top = queue_.pop();
+      alpha(top, centre);
+      if (!try_insert(centre, top)) continue;  // discarded (section 4): the triangle stays as it is
       for (Index t : inserter_.new_triangles()) {
         const double a = alpha(t, centre);
-        if (a >= 1.0) push(t, a);
+        if (a >= 1.0) queue_.push(t, a);
       }
     }
   }
@@ -141,30 +130,30 @@ class Generator {
   // ---- Method 2, section 6 ----
   // Is edge k of t on the front: shared with an accepted or an external triangle?
   bool on_front(Index t, int k) const {
-    const Index n = tri_.tri2tri[3 * t + k];
-    return tri_.is_constrained(t, k) || !interior(n) || status_[n] == Status::kAccepted;
+    const Status s = status_[tri_.tri2tri[3 * t + k]];
+    return s == Status::kAccepted || s == Status::kExterior || tri_.is_constrained(t, k);
   }
 
-  double front_key(Index t) const {
-    const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
-    const double rho = circumradius(a, b, c);
-    if (options_.front_order == FrontOrder::kCircumradius) return rho;
-    return rho / f((a + b + c) / 3.0);
+  // The circumradius and the local prescribed circumradius of a triangle, cached per slot when the
+  // triangle is classified: the front key is rho (the paper) or rho / f.
+  void set_size(Index t, double rho, double f_local) {
+    rho_[t] = rho;
+    key_[t] = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
   }
 
   // Section 6.1: a non-accepted triangle is active when one of its neighbours is accepted or
   // external, otherwise waiting.
   void update_activity(Index t) {
-    if (!interior(t) || status_[t] == Status::kAccepted) return;
+    const Status s = status_[t];
+    if (s != Status::kActive && s != Status::kWaiting) return;
     const bool active = on_front(t, 0) || on_front(t, 1) || on_front(t, 2);
     if (active) {
       if (status_[t] != Status::kActive) {
         status_[t] = Status::kActive;
-        ++version_[t];
-        push(t, front_key(t));
+        queue_.push(t, key_[t]);
       }
     } else {
-      if (status_[t] == Status::kActive) ++version_[t];
+      if (status_[t] == Status::kActive) queue_.erase(t);
       status_[t] = Status::kWaiting;
     }
   }
@@ -175,13 +164,14 @@ class Generator {
     const int k = tri_.slot_of_vertex(t, v);
     const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
     const Vec2 m = 0.5 * (vertex_point(t, next3(k)) + vertex_point(t, prev3(k)));
-    const bool accepted = circumradius(a, b, c) < options_.delta * f(m);
-    status_[t] = accepted ? Status::kAccepted : Status::kWaiting;
+    const double rho = circumradius(a, b, c), f_m = f(m);
+    set_size(t, rho, f_m);
+    status_[t] = rho < options_.delta * f_m ? Status::kAccepted : Status::kWaiting;
   }
 
   void accept(Index t) {
     status_[t] = Status::kAccepted;
-    ++version_[t];
+    queue_.erase(t);
     for (int k = 0; k < 3; ++k) update_activity(tri_.tri2tri[3 * t + k]);
   }
 
@@ -190,16 +180,14 @@ class Generator {
     for (Index t = 0; t < tri_.num_triangles(); ++t) {
       if (!interior(t)) continue;
       const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
-      status_[t] = circumradius(a, b, c) < options_.delta * f((a + b + c) / 3.0) ? Status::kAccepted
-                                                                                  : Status::kWaiting;
+      const double rho = circumradius(a, b, c), f_c = f((a + b + c) / 3.0);
+      set_size(t, rho, f_c);
+      status_[t] = rho < options_.delta * f_c ? Status::kAccepted : Status::kWaiting;
     }
     for (Index t = 0; t < tri_.num_triangles(); ++t) update_activity(t);
 
-    while (!heap_.empty()) {
-      const HeapEntry e = heap_.top();
-      heap_.pop();
-      const Index t = e.t;
-      if (!current(e) || status_[t] != Status::kActive) continue;
+    while (!queue_.empty()) {
+      const Index t = queue_.top();
       // The shortest edge PQ shared with an accepted or external neighbour.
       int best = -1;
       double best_length = INFINITY;
@@ -215,7 +203,7 @@ class Generator {
       const Vec2& p = vertex_point(t, next3(best));
       const Vec2& q = vertex_point(t, prev3(best));
       const Vec2 centre = circumcentre(vertex_point(t, 0), vertex_point(t, 1), vertex_point(t, 2));
-      const double rho_active = (centre - p).norm();
+      const double rho_active = rho_[t];
       const Vec2 pq = q - p;
       const Vec2 inward = Vec2(-pq.y(), pq.x()).normalized();  // the active triangle is left of p->q
       const VoronoiPoint x = voronoi_segment_point(p, q, centre, rho_active, inward, f(0.5 * (p + q)));
@@ -248,8 +236,8 @@ class Generator {
   BowyerWatson inserter_;
   CavityRule rule_;
   std::vector<Status> status_;
-  std::vector<std::uint32_t> version_;
-  std::priority_queue<HeapEntry> heap_;
+  std::vector<double> rho_, key_;  // circumradius and front key per slot
+  FrontQueue queue_;
 };
 
 }  // namespace
