@@ -44,6 +44,7 @@ add_subdirectory(framework)
 add_subdirectory(adaptors)
 add_subdirectory(solvers)
 add_subdirectory(app)
+include(cmake/rebay_package.cmake)  # install + export: find_package(rebay) for plug-ins
 
 if(REBAY_BUILD_TESTS)
   enable_testing()

@@ -2,5 +2,6 @@
 # exact evaluation at extreme exponents), nothing else.
 file(GLOB_RECURSE framework_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rebay_framework STATIC ${framework_sources})
-target_include_directories(rebay_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rebay_framework PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:include/rebay>)
 target_link_libraries(rebay_framework PUBLIC Eigen3::Eigen PRIVATE PkgConfig::GMP rebay_warnings)
