@@ -1,0 +1,40 @@
+// Local re-insertion (issue 6): the next mesh of the adaptive loop comes from the current
+// triangulation, not from scratch.
+//   1. coarsen: interior vertices whose edges are all shorter than h_new / coarsen_factor are removed
+//      (Delaunay vertex removal, an independent set per sweep);
+//   2. boundary: boundary edges longer than split_factor * h_new are split on their curve;
+//   3. refine: every interior triangle is classified against the new size field; triangles that fit
+//      stay accepted and untouched, the others return to non-accepted, and method 2's front
+//      (paper section 6) resumes from the accepted ones around them;
+//   4. smoothing (section 7.1) of the vertices the cycle added or whose star changed.
+// Vertex ids of kept vertices do not change; removed vertices are left isolated.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rebay/mesher.hpp"
+
+namespace rebay {
+
+struct AdaptOptions {
+  MesherOptions mesher;         // method 2 settings for the refinement and smoothing
+  double coarsen_factor = 1.6;  // remove a vertex whose edges are all shorter than h / factor
+  double split_factor = 1.5;    // split a boundary edge longer than factor * h
+  int coarsen_sweeps = 4;
+};
+
+struct AdaptStats {
+  std::int64_t removed = 0;          // interior vertices removed
+  std::int64_t boundary_splits = 0;  // boundary points inserted
+  std::int64_t inserted = 0;         // interior points inserted by the front
+  double kept_fraction = 0;          // triangles of the old mesh present unchanged in the new one
+  double seconds = 0;
+};
+
+// Adapts `mesh` in place to `size`. Per-vertex status for outputs: 0 kept, 1 added, 2 removed
+// (vertex_status is indexed by vertex id of the adapted triangulation).
+AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
+                      std::vector<std::uint8_t>* vertex_status = nullptr);
+
+}  // namespace rebay
