@@ -55,13 +55,14 @@ inline constexpr double kInsphereBound = (16.0 + 224.0 * kEpsilon) * kEpsilon + 
 
 // Range guard. Shewchuk's bounds assume no underflow and no overflow.
 //  * Overflow makes a product or the permanent infinite (or NaN): permanent <= kMaxPermanent fails.
-//  * An underflowing product is off by at most 2^-1075 absolutely, and that error is multiplied by
-//    the cofactor the product is later multiplied with. With S the sum of the squared lengths of the
-//    difference vectors, the cofactor is at most 16 max(1, S) for incircle, 7 max(1, zsum) for
-//    orient3d (zsum = |adz| + |bdz| + |cdz|), 128 max(1, S^2) for insphere and 2 for orient2d.
-//    Requiring permanent >= kMinPermanent and permanent >= amplifier * kAmplifierScale (amplifier =
-//    S, zsum, S^2, or 0) bounds the total underflow error by 2^-68 * permanent, inside the slack.
-// NaN inputs fail every comparison, so they reach the exact evaluation too.
+//  * A product that underflows is off by at most 2^-1075 absolutely, and that error is multiplied by
+//    the factors the product is later multiplied with. With S the sum of the squared lengths of the
+//    difference vectors (the lifts), the total underflow error is at most 2^-1075 times 2 (orient2d),
+//    7 max(1, zsum) (orient3d, zsum = |adz| + |bdz| + |cdz|), 16 max(1, S) (incircle) or
+//    128 max(1, S^2) (insphere). Requiring permanent >= kMinPermanent and permanent >= amplifier *
+//    kAmplifierScale (amplifier = 0, zsum, S or S^2) bounds it by 2^-68 * permanent, inside the slack.
+// NaN inputs fail every comparison, so they reach the exact evaluation too. Contracting these
+// expressions into FMAs (e.g. -march=native) only removes roundings, so the bounds still hold.
 inline constexpr double kMinPermanent = 0x1p-900;
 inline constexpr double kMaxPermanent = 0x1p+1000;
 inline constexpr double kAmplifierScale = 0x1p-1000;

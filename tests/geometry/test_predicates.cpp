@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
