@@ -94,15 +94,18 @@ bool BowyerWatson::find_cavity(const Vec2& p, Index seed, CavityRule rule) {
       const Index n = tri_.tri2tri[3 * t + k];
       if (in_cavity_[n]) continue;
       const bool constrained = tri_.is_constrained(t, k);
-      if (!(stop_at_constraints && constrained) && in_conflict(n, p)) {
+      const Index* tv = &tri_.tri2vert[3 * t];
+      const bool crossable = constrained && crossable_a_ != kNone &&
+                             ((tv[next3(k)] == crossable_a_ && tv[prev3(k)] == crossable_b_) ||
+                              (tv[next3(k)] == crossable_b_ && tv[prev3(k)] == crossable_a_));
+      if (!(stop_at_constraints && constrained && !crossable) && in_conflict(n, p)) {
         if (reject_exterior && tri_.is_exterior(n)) ok = false;
         in_cavity_[n] = 1;
         cavity_.push_back(n);
         stack_.push_back(n);
         continue;
       }
-      const Index* v = &tri_.tri2vert[3 * t];
-      boundary_.push_back({v[next3(k)], v[prev3(k)], n, tri_.slot_of_neighbour(n, t), constrained});
+      boundary_.push_back({tv[next3(k)], tv[prev3(k)], n, tri_.slot_of_neighbour(n, t), constrained});
     }
   }
   for (Index t : cavity_) in_cavity_[t] = 0;

@@ -57,6 +57,10 @@ class BowyerWatson {
   // Cavity only (no change to the triangulation): returns false if the rule rejects p.
   // Fills deleted_triangles(). Used by the mesher to inspect a cavity before committing.
   bool find_cavity(const Vec2& p, Index seed, CavityRule rule);
+  // With kStopAtConstraints, lets the cavity cross the one constrained edge (a, b) (kNone clears):
+  // used to split a boundary edge at a point of its curve.
+  void set_crossable_edge(Index a, Index b) { crossable_a_ = a, crossable_b_ = b; }
+
   // Replaces the cavity found by the last successful find_cavity() with the star of vertex v
   // (tri.points[v] must be the point the cavity was found for).
   void retriangulate_cavity(Index v);
@@ -79,6 +83,7 @@ class BowyerWatson {
   std::vector<Index> order_;      // boundary edges sorted by start vertex (large cavities)
   std::vector<std::uint8_t> in_cavity_;
   std::uint32_t rng_ = 0x9E3779B9u;
+  Index crossable_a_ = kNone, crossable_b_ = kNone;
 };
 
 }  // namespace rebay

@@ -79,7 +79,7 @@ BoundaryMesh discretise_boundary(const Domain& domain, const SizeField& size) {
     const Index first_vertex = static_cast<Index>(out.points.size());
     for (const CurvePiece& piece : loop.pieces) {
       const Index piece_id = static_cast<Index>(out.pieces.size());
-      out.pieces.push_back(&piece);
+      out.pieces.push_back(piece);
       out.piece2loop.push_back(static_cast<Index>(l));
       auto [it, inserted] = marker_ids.emplace(piece.marker, static_cast<Index>(out.marker_names.size()));
       if (inserted) out.marker_names.push_back(piece.marker);

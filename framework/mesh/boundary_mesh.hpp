@@ -21,7 +21,8 @@ struct BoundaryMesh {
   std::vector<Vec2> points;
   std::vector<BoundaryEdge> edges;
   std::vector<Index> vert2loop;               // loop of each boundary vertex
-  std::vector<const CurvePiece*> pieces;      // flattened pieces of the domain (not owned)
+  std::vector<CurvePiece> pieces;             // flattened pieces of the domain (copies: the mesh
+                                              // outlives the Domain and adapts on the curves)
   std::vector<Index> piece2loop;
   std::vector<Index> piece2marker;            // index into marker_names
   std::vector<std::string> marker_names;

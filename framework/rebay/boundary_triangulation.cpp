@@ -32,7 +32,7 @@ std::vector<std::uint8_t> find_sharp_corners(const BoundaryMesh& bm) {
 // Parameter on edge e's piece of the point at distance d from the edge's endpoint `from_a ? a : b`
 // (bisection; the distance grows monotonically along a short edge near a corner).
 double parameter_at_distance(const BoundaryMesh& bm, const BoundaryEdge& e, bool from_a, double d) {
-  const CurvePiece& piece = *bm.pieces[e.piece];
+  const CurvePiece& piece = bm.pieces[e.piece];
   const Vec2 origin = bm.points[from_a ? e.a : e.b];
   double lo = from_a ? e.s_a : e.s_b, hi = from_a ? e.s_b : e.s_a;
   for (int i = 0; i < 60; ++i) {
@@ -85,7 +85,7 @@ PlanarMesh triangulate_boundary(BoundaryMesh boundary) {
       const double d = std::exp2(std::round(std::log2(0.5 * length)));
       s = parameter_at_distance(bm, e, sharp[e.a] != 0, d);
     }
-    const Vec2 x = bm.pieces[e.piece]->eval(s);
+    const Vec2 x = bm.pieces[e.piece].eval(s);
     REBAY_CHECK(x != pa && x != pb, "boundary recovery: edge near (" << pa.x() << ", " << pa.y()
                                                                      << ") cannot be split further");
     const Index v = tri.num_vertices();

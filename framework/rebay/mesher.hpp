@@ -37,7 +37,7 @@ struct MesherOptions {
   BoundaryProtection protection = BoundaryProtection::kConstrainedCavity;
   FrontOrder front_order = FrontOrder::kRelativeCircumradius;
   // Section 6.3: a new triangle is accepted when rho_i / f(M_i) < delta (NOTES.md's reading).
-  double delta = 1.5;
+  double delta = 1.3;  // the paper uses 1.5; 1.3 measured better on Table I (docs/mesher.md)
   // Laplacian smoothing passes (section 7.1); 0 turns smoothing off.
   int smoothing_passes = 4;
   // Restore the Delaunay property by edge flips after each smoothing pass.

@@ -12,7 +12,8 @@ namespace rebay {
 // other two vertices of each triangle gives twice the neighbour sum and twice the degree.
 // Vertices of exterior triangles are all boundary vertices (interior points are only inserted into
 // interior cavities), so "not on the boundary" means the whole star is interior.
-SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip) {
+SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip,
+                                 const std::vector<std::uint8_t>* movable) {
   Triangulation& tri = mesh.tri;
   SmoothingResult result;
   const Index nv = tri.num_vertices();
@@ -36,6 +37,7 @@ SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip) {
     for (Index v = 0; v < nv; ++v) {
       moved[v] = 0;
       if (mesh.vert_on_boundary[v] || count[v] == 0) continue;
+      if (movable && (v >= static_cast<Index>(movable->size()) || !(*movable)[v])) continue;
       old[v] = tri.points[v];
       const Vec2 target = sum[v] / count[v];
       if (target == old[v]) continue;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "rebay/boundary_triangulation.hpp"
 
@@ -15,7 +16,9 @@ struct SmoothingResult {
   std::int64_t flips = 0;
 };
 
-// `passes` sweeps; with `flip`, the Delaunay property is restored by edge flips after each sweep.
-SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip);
+// `passes` sweeps; with `flip`, the Delaunay property is restored by edge flips afterwards. With
+// `movable`, only vertices v with (*movable)[v] != 0 move (the adaptive loop smooths what it changed).
+SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip,
+                                 const std::vector<std::uint8_t>* movable = nullptr);
 
 }  // namespace rebay

@@ -1,0 +1,270 @@
+#include "adapt/local_adapt.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <unordered_set>
+
+#include "core/error.hpp"
+#include "delaunay/bowyer_watson.hpp"
+#include "geometry/predicates.hpp"
+#include "mesh/star.hpp"
+#include "rebay/smoothing.hpp"
+
+namespace rebay {
+
+namespace {
+
+// A triangle by its sorted vertex triple, for counting what survives a cycle.
+struct TriangleKey {
+  Index a, b, c;
+  bool operator==(const TriangleKey&) const = default;
+};
+struct TriangleKeyHash {
+  std::size_t operator()(const TriangleKey& k) const {
+    return (static_cast<std::size_t>(k.a) * 73856093u) ^ (static_cast<std::size_t>(k.b) * 19349663u) ^
+           (static_cast<std::size_t>(k.c) * 83492791u);
+  }
+};
+TriangleKey key_of(const Triangulation& tri, Index t) {
+  Index v[3] = {tri.vertex(t, 0), tri.vertex(t, 1), tri.vertex(t, 2)};
+  std::sort(v, v + 3);
+  return {v[0], v[1], v[2]};
+}
+bool interior(const Triangulation& tri, Index t) { return tri.is_real(t) && !tri.is_exterior(t); }
+
+// ---- 1. coarsening: Delaunay removal of an interior vertex ----
+
+// The star of v as its CCW polygon u_0..u_{d-1}; for each polygon edge (u_i, u_{i+1}) the triangle
+// outside it, that triangle's slot facing it, and whether the edge is constrained.
+struct Star {
+  std::vector<Index> ring, outside, triangles;
+  std::vector<int> outside_slot;
+  std::vector<std::uint8_t> constrained;
+};
+
+bool gather_star(const Triangulation& tri, Index v, Star& star) {
+  star.ring.clear(), star.outside.clear(), star.outside_slot.clear(), star.constrained.clear(), star.triangles.clear();
+  // Walk counter-clockwise: from (v, a, b) to the triangle across edge (v, b) (the edge opposite a).
+  const Index start = tri.vert2tri[v];
+  Index t = start;
+  do {
+    if (!interior(tri, t)) return false;
+    const int k = tri.slot_of_vertex(t, v);
+    star.triangles.push_back(t);
+    star.ring.push_back(tri.vertex(t, next3(k)));
+    const Index n = tri.neighbour(t, k);
+    star.outside.push_back(n);
+    star.outside_slot.push_back(tri.slot_of_neighbour(n, t));
+    star.constrained.push_back(tri.is_constrained(t, k) ? 1 : 0);
+    t = tri.neighbour(t, next3(k));
+    if (star.triangles.size() > 64) return false;  // an unusually high degree: leave it
+  } while (t != start);
+  return star.ring.size() >= 3;
+}
+
+// Retriangulates the star polygon of v by Delaunay ears (an ear whose circumcircle holds no other
+// polygon vertex; one always exists in the star-shaped hole of a Delaunay vertex removal) and
+// replaces the star. Returns false (nothing changed) if no valid ear sequence is found.
+bool remove_vertex(Triangulation& tri, Index v, Star& star) {
+  if (!gather_star(tri, v, star)) return false;
+  const std::size_t d = star.ring.size();
+  // Polygon as a list of positions into ring; each ear produces a triangle of ring indices.
+  std::vector<std::size_t> poly(d);
+  for (std::size_t i = 0; i < d; ++i) poly[i] = i;
+  std::vector<std::array<std::size_t, 3>> ears;
+  while (poly.size() > 3) {
+    bool found = false;
+    for (std::size_t i = 0; i < poly.size() && !found; ++i) {
+      const std::size_t ia = poly[(i + poly.size() - 1) % poly.size()], ib = poly[i], ic = poly[(i + 1) % poly.size()];
+      const Vec2 &a = tri.points[star.ring[ia]], &b = tri.points[star.ring[ib]], &c = tri.points[star.ring[ic]];
+      if (orient2d(a, b, c) <= 0) continue;
+      bool empty = true;
+      for (std::size_t j : poly) {
+        if (j == ia || j == ib || j == ic) continue;
+        if (incircle(a, b, c, tri.points[star.ring[j]]) > 0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      ears.push_back({ia, ib, ic});
+      poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(i));
+      found = true;
+    }
+    if (!found) return false;
+  }
+  if (orient2d(tri.points[star.ring[poly[0]]], tri.points[star.ring[poly[1]]], tri.points[star.ring[poly[2]]]) <= 0)
+    return false;
+  ears.push_back({poly[0], poly[1], poly[2]});
+  // d - 2 new triangles in the first star slots; the last two slots are freed.
+  const std::size_t m = ears.size();
+  std::vector<Index> slot(m);
+  for (std::size_t e = 0; e < m; ++e) slot[e] = star.triangles[e];
+  // Neighbours: polygon edges (i, i+1 mod d) face outside; the others are shared by two ears.
+  for (std::size_t e = 0; e < m; ++e) {
+    const auto& ear = ears[e];
+    Index nbr[3];
+    std::uint8_t flags = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t p = ear[next3(k)], q = ear[prev3(k)];  // edge opposite ear[k], from p to q
+      if ((p + 1) % d == q) {
+        nbr[k] = star.outside[p];
+        if (star.constrained[p]) flags = static_cast<std::uint8_t>(flags | kConstrainedEdgeFlag[k]);
+      } else {
+        nbr[k] = kNone;
+        for (std::size_t f = 0; f < m && nbr[k] == kNone; ++f) {
+          if (f == e) continue;
+          for (int j = 0; j < 3; ++j)
+            if (ears[f][next3(j)] == q && ears[f][prev3(j)] == p) nbr[k] = slot[f];
+        }
+        REBAY_CHECK(nbr[k] != kNone, "internal: vertex removal left an unmatched edge");
+      }
+    }
+    tri.set_triangle(slot[e], star.ring[ear[0]], star.ring[ear[1]], star.ring[ear[2]], nbr[0], nbr[1], nbr[2]);
+    tri.tri2flags[slot[e]] = flags;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t p = ear[next3(k)], q = ear[prev3(k)];
+      if ((p + 1) % d == q) tri.tri2tri[3 * star.outside[p] + star.outside_slot[p]] = slot[e];
+      tri.vert2tri[star.ring[ear[k]]] = slot[e];
+    }
+  }
+  for (std::size_t e = m; e < star.triangles.size(); ++e) tri.free_triangle(star.triangles[e]);
+  tri.vert2tri[v] = kNone;
+  return true;
+}
+
+std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
+                     std::vector<std::uint8_t>& removed, std::vector<std::uint8_t>& touched) {
+  Triangulation& tri = mesh.tri;
+  std::int64_t count = 0;
+  Star star;
+  std::vector<std::uint8_t> blocked;
+  for (int sweep = 0; sweep < options.coarsen_sweeps; ++sweep) {
+    blocked.assign(tri.points.size(), 0);
+    std::int64_t this_sweep = 0;
+    for (Index v = 0; v < tri.num_vertices(); ++v) {
+      if (mesh.vert_on_boundary[v] || removed[v] || blocked[v] || tri.vert2tri[v] == kNone) continue;
+      if (!gather_star(tri, v, star)) continue;
+      const double limit = size.size(tri.points[v]) / options.coarsen_factor;
+      bool too_fine = true;
+      for (Index u : star.ring) too_fine = too_fine && (tri.points[u] - tri.points[v]).norm() < limit;
+      if (!too_fine) continue;
+      const std::vector<Index> ring = star.ring;
+      if (!remove_vertex(tri, v, star)) continue;
+      removed[v] = 1;
+      ++this_sweep;
+      for (Index u : ring) blocked[u] = 1, touched[u] = 1;  // an independent set per sweep
+    }
+    count += this_sweep;
+    if (this_sweep == 0) break;
+  }
+  return count;
+}
+
+// ---- 2. boundary edges too long for the new size are split on their curve ----
+
+std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options) {
+  Triangulation& tri = mesh.tri;
+  BoundaryMesh& bm = mesh.boundary;
+  BowyerWatson inserter(tri);
+  std::deque<Index> work;
+  for (std::size_t e = 0; e < bm.edges.size(); ++e) work.push_back(static_cast<Index>(e));
+  std::int64_t splits = 0;
+  const std::size_t max_splits = 64 * bm.edges.size() + 100000;
+  while (!work.empty() && static_cast<std::size_t>(splits) < max_splits) {
+    const Index ei = work.front();
+    work.pop_front();
+    const BoundaryEdge e = bm.edges[ei];
+    const Vec2 pa = tri.points[e.a], pb = tri.points[e.b];
+    const double s = 0.5 * (e.s_a + e.s_b);
+    const Vec2 x = bm.pieces[e.piece].eval(s);
+    if ((pb - pa).norm() <= options.split_factor * size.size(x)) continue;
+    int slot = 0;
+    const Index inside = find_directed_edge(tri, e.a, e.b, slot);
+    if (inside == kNone) continue;
+    const Index outside = tri.neighbour(inside, slot);
+    inserter.set_crossable_edge(e.a, e.b);
+    const Index v = tri.num_vertices();
+    tri.points.push_back(x);
+    bool ok = x != pa && x != pb && inserter.find_cavity(x, inside, CavityRule::kStopAtConstraints);
+    if (ok) {
+      const auto cavity = inserter.deleted_triangles();
+      ok = std::find(cavity.begin(), cavity.end(), inside) != cavity.end() &&
+           std::find(cavity.begin(), cavity.end(), outside) != cavity.end();
+    }
+    inserter.set_crossable_edge(kNone, kNone);
+    if (!ok) {
+      tri.points.pop_back();
+      continue;
+    }
+    inserter.retriangulate_cavity(v);
+    mesh.vert_on_boundary.push_back(1);
+    bm.points.push_back(x);
+    bm.vert2loop.push_back(bm.piece2loop[e.piece]);
+    bm.edges[ei] = {e.a, v, e.piece, e.s_a, s};
+    bm.edges.push_back({v, e.b, e.piece, s, e.s_b});
+    // The two halves are constrained at once, so later cavities respect them.
+    for (const auto& [a, b] : {std::pair{e.a, v}, std::pair{v, e.b}}) {
+      int k = 0;
+      const Index t = find_directed_edge(tri, a, b, k);
+      REBAY_CHECK(t != kNone, "internal: a split boundary edge is missing");
+      const Index n = tri.neighbour(t, k);
+      tri.tri2flags[t] |= kConstrainedEdgeFlag[k];
+      tri.tri2flags[n] |= kConstrainedEdgeFlag[tri.slot_of_neighbour(n, t)];
+    }
+    ++splits;
+    work.push_back(ei);
+    work.push_back(static_cast<Index>(bm.edges.size()) - 1);
+  }
+  return splits;
+}
+
+}  // namespace
+
+AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
+                      std::vector<std::uint8_t>* vertex_status) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Triangulation& tri = mesh.tri;
+  AdaptStats stats;
+  if (tri.vert2tri.size() != tri.points.size()) tri.build_vert2tri();
+  std::unordered_set<TriangleKey, TriangleKeyHash> before;
+  for (Index t = 0; t < tri.num_triangles(); ++t)
+    if (interior(tri, t)) before.insert(key_of(tri, t));
+  const Index old_vertices = tri.num_vertices();
+  std::vector<std::uint8_t> removed(tri.points.size(), 0), touched(tri.points.size(), 0);
+
+  stats.removed = coarsen(mesh, size, options, removed, touched);
+  stats.boundary_splits = split_boundary(mesh, size, options);
+  mark_boundary_and_classify(mesh);
+
+  MesherOptions refine = options.mesher;
+  refine.smoothing_passes = 0;
+  const MesherStats ms = generate_interior(mesh, size, refine);
+  stats.inserted = ms.inserted;
+
+  // Smooth only what this cycle changed: new vertices, their neighbours, and the neighbours of
+  // removed ones.
+  touched.resize(tri.points.size(), 1);
+  for (Index t = 0; t < tri.num_triangles(); ++t) {
+    if (!interior(tri, t)) continue;
+    const Index* v = &tri.tri2vert[3 * t];
+    if (v[0] >= old_vertices || v[1] >= old_vertices || v[2] >= old_vertices) touched[v[0]] = touched[v[1]] = touched[v[2]] = 1;
+  }
+  if (options.mesher.smoothing_passes > 0)
+    laplacian_smooth(mesh, options.mesher.smoothing_passes, options.mesher.flip_after_smoothing, &touched);
+
+  std::int64_t kept = 0;
+  for (Index t = 0; t < tri.num_triangles(); ++t)
+    if (interior(tri, t) && before.count(key_of(tri, t))) ++kept;
+  stats.kept_fraction = before.empty() ? 0.0 : static_cast<double>(kept) / static_cast<double>(before.size());
+  if (vertex_status) {
+    vertex_status->assign(tri.points.size(), 0);
+    for (Index v = 0; v < tri.num_vertices(); ++v)
+      (*vertex_status)[v] = v >= old_vertices ? 1 : removed[v] ? 2 : 0;
+  }
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+}  // namespace rebay

@@ -1,0 +1,98 @@
+// Local re-insertion (issue 6): adapting a mesh to a new size field keeps what fits, coarsens
+// and refines where asked, and leaves a valid, conforming, constrained Delaunay mesh.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "adapt/local_adapt.hpp"
+#include "mesh_checks.hpp"
+#include "quality/quality.hpp"
+
+namespace rebay {
+namespace {
+
+// h = h_fine inside a disc of radius r around c, h_coarse elsewhere, linear in between.
+class BlobField final : public SizeField {
+ public:
+  BlobField(Vec2 c, double r, double fine, double coarse) : c_(c), r_(r), fine_(fine), coarse_(coarse) {}
+  double size(const Vec2& x) const override {
+    const double d = (x - c_).norm();
+    const double w = std::clamp((d - r_) / r_, 0.0, 1.0);
+    return fine_ + w * (coarse_ - fine_);
+  }
+  std::string name() const override { return "blob"; }
+
+ private:
+  Vec2 c_;
+  double r_, fine_, coarse_;
+};
+
+PlanarMesh ellipse_mesh(const SizeField& size) {
+  Domain d;
+  d.loops.push_back(make_ellipse("ellipse", Vec2(0, 0), 2.0, 1.0));
+  d.loops.push_back(make_circle("hole", Vec2(1.0, 0.0), 0.25));
+  return generate_mesh(d, size, MesherOptions{});
+}
+
+TEST(LocalAdapt, SameSizeKeepsAlmostEverything) {
+  const UniformSizeField h(0.05);
+  PlanarMesh mesh = ellipse_mesh(h);
+  const AdaptStats s = adapt_mesh(mesh, h, AdaptOptions{});
+  testing::expect_valid_conforming(mesh);
+  EXPECT_GE(s.kept_fraction, 0.95);
+  EXPECT_LE(s.removed, mesh.tri.num_vertices() / 50);
+}
+
+TEST(LocalAdapt, RefinesLocallyAndKeepsTheRest) {
+  const UniformSizeField h(0.05);
+  PlanarMesh mesh = ellipse_mesh(h);
+  const BlobField target(Vec2(-1.0, 0.2), 0.3, 0.0125, 0.05);
+  std::vector<std::uint8_t> status;
+  const AdaptStats s = adapt_mesh(mesh, target, AdaptOptions{}, &status);
+  testing::expect_valid_conforming(mesh);
+  EXPECT_GT(s.inserted, 500);
+  EXPECT_GE(s.kept_fraction, 0.70);
+  const Mesh2 m = to_mesh2(mesh);
+  const QualityReport q = measure_quality(m, &target);
+  EXPECT_GE(q.fraction_sigma_095, 0.85);
+  EXPECT_GE(q.edge_ratio_within, 0.90);
+  // New vertices are near the blob.
+  for (Index v = 0; v < mesh.tri.num_vertices(); ++v)
+    if (status[v] == 1 && !mesh.vert_on_boundary[v]) {
+      EXPECT_LT((mesh.tri.points[v] - Vec2(-1.0, 0.2)).norm(), 1.0);
+    }
+}
+
+TEST(LocalAdapt, CoarsensWhereTheMeshIsTooFine) {
+  const UniformSizeField fine(0.025);
+  PlanarMesh mesh = ellipse_mesh(fine);
+  const Index before = to_mesh2(mesh).num_points();
+  const UniformSizeField coarse(0.08);
+  const AdaptStats s = adapt_mesh(mesh, coarse, AdaptOptions{});
+  testing::expect_valid_conforming(mesh);
+  EXPECT_GT(s.removed, before / 3);
+  const Mesh2 m = to_mesh2(mesh);
+  EXPECT_LT(m.num_points(), before / 2);
+  const QualityReport q = measure_quality(m, &coarse);
+  EXPECT_GT(q.min_angle_deg, 15.0);
+}
+
+TEST(LocalAdapt, SplitsBoundaryEdgesOnTheirCurve) {
+  const UniformSizeField coarse(0.2);
+  PlanarMesh mesh = ellipse_mesh(coarse);
+  const std::size_t edges_before = mesh.boundary.edges.size();
+  const UniformSizeField fine(0.05);
+  const AdaptStats s = adapt_mesh(mesh, fine, AdaptOptions{});
+  testing::expect_valid_conforming(mesh);
+  EXPECT_GT(s.boundary_splits, 0);
+  EXPECT_GE(mesh.boundary.edges.size(), 3 * edges_before);
+  for (const BoundaryEdge& e : mesh.boundary.edges) {
+    const Vec2& p = mesh.tri.points[e.a];
+    if (mesh.boundary.piece2loop[e.piece] == 0) {
+      EXPECT_NEAR(p.x() * p.x() / 4.0 + p.y() * p.y(), 1.0, 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rebay
