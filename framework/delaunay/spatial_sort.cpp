@@ -21,39 +21,74 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int bits) {
   return d;
 }
 
+std::uint64_t hilbert_index3(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits) {
+  // Skilling (2004), "Programming the Hilbert curve": axes to the transposed index, then the bits
+  // interleaved (x first) into one integer.
+  std::uint32_t X[3] = {x, y, z};
+  const std::uint32_t top = 1u << (bits - 1);
+  for (std::uint32_t q = top; q > 1; q >>= 1) {
+    const std::uint32_t p = q - 1;
+    for (int i = 0; i < 3; ++i) {
+      if (X[i] & q) {
+        X[0] ^= p;
+      } else {
+        const std::uint32_t t = (X[0] ^ X[i]) & p;
+        X[0] ^= t, X[i] ^= t;
+      }
+    }
+  }
+  X[1] ^= X[0], X[2] ^= X[1];
+  std::uint32_t t = 0;
+  for (std::uint32_t q = top; q > 1; q >>= 1)
+    if (X[2] & q) t ^= q - 1;
+  for (std::uint32_t& xi : X) xi ^= t;
+  std::uint64_t d = 0;
+  for (int level = bits - 1; level >= 0; --level)
+    for (int i = 0; i < 3; ++i) d = (d << 1) | ((X[i] >> level) & 1u);
+  return d;
+}
+
 namespace {
 
-constexpr int kBits = 16;  // 65536 cells per axis: ample locality, cheap keys
+// Bits per axis: 2 x 16 in 2D (65536 cells per axis), 3 x 12 in 3D, so that round (4 bits) |
+// Hilbert index | point id (24 bits) fits one 64-bit key.
+template <int D>
+constexpr int kBits = D == 2 ? 16 : 12;
 
 struct Keyed {
   std::uint64_t key;
   Index id;
 };
 
-// Grid coordinates of each point on a 2^kBits grid over the bounding box.
-template <class KeyFn>
-std::vector<Index> sorted_by_key(std::span<const Vec2> points, KeyFn round_of) {
+// Points sorted by (round_of(i), Hilbert index on a 2^kBits grid over the bounding box), D = 2, 3.
+template <int D, class KeyFn>
+std::vector<Index> sorted_by_key(std::span<const Eigen::Matrix<double, D, 1>> points, KeyFn round_of) {
+  constexpr int bits = kBits<D>;
   const std::size_t n = points.size();
   std::vector<Index> out(n);
   if (n == 0) return out;
-  double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY;
-  for (const Vec2& p : points) {
-    xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
-    ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
-  }
-  // One scale for both axes keeps the curve's locality isotropic. Computing in long double
+  Eigen::Matrix<double, D, 1> lo = points[0], hi = points[0];
+  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  // One scale for every axis keeps the curve's locality isotropic. Computing in long double
   // avoids overflow for coordinates near the double range's ends.
-  const long double span = std::max(static_cast<long double>(xmax) - xmin,
-                                    static_cast<long double>(ymax) - ymin);
-  const long double cells = static_cast<long double>((1u << kBits) - 1);
+  long double span = 0;
+  for (int d = 0; d < D; ++d) span = std::max(span, static_cast<long double>(hi[d]) - lo[d]);
+  const long double cells = static_cast<long double>((1u << bits) - 1);
   const long double scale = span > 0 ? cells / span : 0.0L;
   auto hilbert_of = [&](std::size_t i) {
-    const auto gx = static_cast<std::uint32_t>((points[i].x() - static_cast<long double>(xmin)) * scale);
-    const auto gy = static_cast<std::uint32_t>((points[i].y() - static_cast<long double>(ymin)) * scale);
-    return (static_cast<std::uint64_t>(round_of(i)) << (2 * kBits)) | hilbert_index(gx, gy, kBits);
+    std::uint32_t g[D];
+    for (int d = 0; d < D; ++d)
+      g[d] = static_cast<std::uint32_t>((points[i][d] - static_cast<long double>(lo[d])) * scale);
+    std::uint64_t h;
+    if constexpr (D == 2) {
+      h = hilbert_index(g[0], g[1], bits);
+    } else {
+      h = hilbert_index3(g[0], g[1], g[2], bits);
+    }
+    return (static_cast<std::uint64_t>(round_of(i)) << (D * bits)) | h;
   };
   if (n < (std::size_t{1} << 24)) {
-    // round (4 bits) | Hilbert index (32 bits) | point id (24 bits): one plain integer sort.
+    // round (4 bits) | Hilbert index (32 or 36 bits) | point id (24 bits): one plain integer sort.
     std::vector<std::uint64_t> keys(n);
     for (std::size_t i = 0; i < n; ++i) keys[i] = (hilbert_of(i) << 24) | i;
     std::sort(keys.begin(), keys.end());
@@ -69,26 +104,39 @@ std::vector<Index> sorted_by_key(std::span<const Vec2> points, KeyFn round_of) {
   return out;
 }
 
-}  // namespace
-
-std::vector<Index> hilbert_order(std::span<const Vec2> points) {
-  return sorted_by_key(points, [](std::size_t) { return 0u; });
-}
-
-std::vector<Index> brio_order(std::span<const Vec2> points) {
-  // Round r (0 = first inserted) holds a random sample of about n / 2^(R - r) points; the last
-  // round holds half of them. Rounds below 64 points are merged into the first.
-  const std::size_t n = points.size();
+// BRIO rounds: round r (0 = first inserted) holds a random sample of about n / 2^(R - r) points;
+// the last round holds half of them. Rounds below 64 points are merged into the first.
+struct BrioRounds {
   int rounds = 0;
-  while ((n >> (rounds + 1)) >= 64 && rounds < 15) ++rounds;
-  return sorted_by_key(points, [rounds](std::size_t i) {
+  explicit BrioRounds(std::size_t n) {
+    while ((n >> (rounds + 1)) >= 64 && rounds < 15) ++rounds;
+  }
+  unsigned operator()(std::size_t i) const {
     std::uint64_t h = (i + 1) * 0x9E3779B97F4A7C15ull;  // splitmix64 finaliser: a fixed hash
     h ^= h >> 30, h *= 0xBF58476D1CE4E5B9ull;
     h ^= h >> 27, h *= 0x94D049BB133111EBull;
     h ^= h >> 31;
     const int level = std::min(std::countr_zero(h | (1ull << 63)), rounds);  // P(level=k)=2^-(k+1)
     return static_cast<unsigned>(rounds - level);
-  });
+  }
+};
+
+}  // namespace
+
+std::vector<Index> hilbert_order(std::span<const Vec2> points) {
+  return sorted_by_key<2>(points, [](std::size_t) { return 0u; });
+}
+
+std::vector<Index> brio_order(std::span<const Vec2> points) {
+  return sorted_by_key<2>(points, BrioRounds(points.size()));
+}
+
+std::vector<Index> hilbert_order(std::span<const Vec3> points) {
+  return sorted_by_key<3>(points, [](std::size_t) { return 0u; });
+}
+
+std::vector<Index> brio_order(std::span<const Vec3> points) {
+  return sorted_by_key<3>(points, BrioRounds(points.size()));
 }
 
 }  // namespace rebay

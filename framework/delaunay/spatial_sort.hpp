@@ -21,4 +21,10 @@ std::vector<Index> hilbert_order(std::span<const Vec2> points);
 // The BRIO permutation: deterministic (the rounds come from a hash of the index).
 std::vector<Index> brio_order(std::span<const Vec2> points);
 
+// 3D (the tetrahedral mesher): index of (x, y, z) in [0, 2^bits)^3 along the Hilbert curve
+// (Skilling's transform, 3 * bits <= 63), and the same two orders over a 3D point set.
+std::uint64_t hilbert_index3(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits);
+std::vector<Index> hilbert_order(std::span<const Vec3> points);
+std::vector<Index> brio_order(std::span<const Vec3> points);
+
 }  // namespace rebay
