@@ -206,7 +206,7 @@ template <int N>
 struct Fixed {
   static constexpr int kCapacity = N;
   int n = 0;
-  double c[N] = {};
+  double c[N];  // only the first n are meaningful
   int size() const { return n; }
   const double* data() const { return c; }
 };
@@ -229,6 +229,11 @@ class Accumulator {
       overflowed_ = true;
       return;
     }
+    if (n_ == 0) {
+      for (int j = 0; j < fn; ++j) buf_[cur_][j] = fsign * f[j];
+      n_ = fn;
+      return;
+    }
     n_ = sum_zeroelim(n_, buf_[cur_], fn, f, fsign, buf_[cur_ ^ 1]);
     cur_ ^= 1;
   }
@@ -236,7 +241,15 @@ class Accumulator {
   template <class E, class F>
   void add_product(const E& e, const F& f, double fsign) {
     double part[2 * E::kCapacity];
-    for (int j = 0; j < f.size(); ++j) add(scale_zeroelim(e.size(), e.data(), f.data()[j], part), part, fsign);
+    if (e.size() == 1 && f.size() == 1) {  // the common case of exact differences
+      const Pair p = ExactMultiplier(f.data()[0])(e.data()[0]);
+      int n = 0;
+      if (p.lo != 0.0) part[n++] = p.lo;
+      if (p.hi != 0.0) part[n++] = p.hi;
+      add(n, part, fsign);
+    } else {
+      for (int j = 0; j < f.size(); ++j) add(scale_zeroelim(e.size(), e.data(), f.data()[j], part), part, fsign);
+    }
     if constexpr (requires { e.overflowed(); }) overflowed_ = overflowed_ || e.overflowed();
     if constexpr (requires { f.overflowed(); }) overflowed_ = overflowed_ || f.overflowed();
   }
@@ -527,6 +540,7 @@ void incircle_eval(const Diff* d, Accumulator<kDet>& det) {
     lift[p].add_product(d[2 * p + 1], d[2 * p + 1], 1.0);
     lift[p].compress_in_place();
     det.add_product(minor[p], lift[p], 1.0);
+    det.compress_in_place();
   }
 }
 
@@ -568,6 +582,7 @@ void insphere_eval(const Diff* d, Accumulator<kDet>& det) {
     lift.add_product(Z(p), Z(p), 1.0);
     lift.compress_in_place();
     det.add_product(m[p], lift, p % 2 == 0 ? 1.0 : -1.0);
+    det.compress_in_place();
   }
 }
 
