@@ -8,6 +8,8 @@
 #include "core/error.hpp"
 #include "mesh_checks.hpp"
 #include "pipeline/mesh_case.hpp"
+#include "io/poly_reader.hpp"
+#include "io/selig_reader.hpp"
 #include "quality/quality.hpp"
 #include "rebay/voronoi_point.hpp"
 
@@ -185,6 +187,43 @@ TEST(MesherBadGeometry, ClearErrorsNamingTheCurves) {
   EXPECT_THROW(make_polygon("dup", {Vec2(0, 0), Vec2(1, 0), Vec2(1, 0), Vec2(0, 1)}, {"w"}), Error);
   EXPECT_THROW(make_polygon("nan", {Vec2(0, 0), Vec2(NAN, 0), Vec2(0, 1)}, {"w"}), Error);
   EXPECT_THROW(make_polygon("inf", {Vec2(0, 0), Vec2(INFINITY, 0), Vec2(0, 1)}, {"w"}), Error);
+}
+
+}  // namespace
+}  // namespace rebay
+
+namespace rebay {
+namespace {
+
+TEST(MesherGeometry, SeligAirfoilInAFarField) {
+  const SeligAirfoil foil = read_selig_file(std::filesystem::path(REBAY_SOURCE_DIR) / "tests/rebay/data/naca0012.dat");
+  EXPECT_EQ(foil.points.size(), 81u);
+  Domain d;
+  d.loops.push_back(make_circle("farfield", Vec2(0.5, 0), 5.0));
+  d.loops.push_back(make_closed_curve("airfoil", foil.points));
+  PlanarMesh mesh;
+  ParamTable size("size");
+  size.set("type", "distance").set("boundaries", std::vector<std::string>{"airfoil"}).set("h0", 0.01).set("growth", 0.2).set("hmax", 0.5);
+  const MeshedDomain m = mesh_domain(d, size, REBAY_SOURCE_DIR, MesherOptions{}, 5e7);
+  testing::expect_valid_conforming(m.mesh);
+  EXPECT_GE(m.quality.fraction_sigma_095, 0.8);
+  EXPECT_EQ(m.mesh2.marker_names, (std::vector<std::string>{"farfield", "airfoil"}));
+}
+
+TEST(MesherGeometry, PolyFileErrorsNameTheLine) {
+  try {
+    parse_poly("4 2 0 0\n1 0 0\n2 1 0\n3 1 x\n", "bad.poly");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.poly:4: y: 'x' is not a finite number"), std::string::npos) << e.what();
+  }
+  try {
+    const PolyFile p = parse_poly("3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n2 0\n0 0 1\n1 1 2\n", "open.poly");
+    poly_to_domain(p, "open.poly");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("on 1 segments"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
