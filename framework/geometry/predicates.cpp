@@ -51,6 +51,10 @@
 
 #include "core/error.hpp"
 
+#if defined(__FAST_MATH__)
+#error "predicates.cpp relies on IEEE round-to-nearest arithmetic: do not compile it with -ffast-math"
+#endif
+
 namespace rebay::predicates_detail {
 namespace {
 
@@ -206,7 +210,7 @@ template <int N>
 struct Fixed {
   static constexpr int kCapacity = N;
   int n = 0;
-  double c[N];  // only the first n are meaningful
+  double c[N];  // the first n are the components
   int size() const { return n; }
   const double* data() const { return c; }
 };
@@ -263,26 +267,21 @@ class Accumulator {
   bool overflowed_ = false;
 };
 
+// Every component is written (unused ones as 0), so copies never read indeterminate values.
 inline Diff difference(double a, double b) {
   const Pair p = two_diff(a, b);
   Diff d;
-  if (p.lo != 0.0) {
-    d.c[0] = p.lo;
-    d.c[1] = p.hi;
-    d.n = 2;
-  } else if (p.hi != 0.0) {
-    d.c[0] = p.hi;
-    d.n = 1;
-  }
+  d.n = p.lo != 0.0 ? 2 : (p.hi != 0.0 ? 1 : 0);
+  d.c[0] = p.lo != 0.0 ? p.lo : p.hi;
+  d.c[1] = p.lo != 0.0 ? p.hi : 0.0;
   return d;
 }
 
 inline Diff head(const Diff& d) {
   Diff h;
-  if (d.n > 0) {
-    h.c[0] = d.c[d.n - 1];
-    h.n = 1;
-  }
+  h.n = d.n > 0 ? 1 : 0;
+  h.c[0] = d.n > 0 ? d.c[d.n - 1] : 0.0;
+  h.c[1] = 0.0;
   return h;
 }
 

@@ -27,6 +27,10 @@
 
 #include "core/types.hpp"
 
+#if defined(__FAST_MATH__)
+#error "the predicates' error bounds need IEEE arithmetic: do not compile with -ffast-math"
+#endif
+
 namespace rebay {
 
 namespace predicates_detail {
