@@ -60,13 +60,13 @@ struct EulerOptions {
   Limiter limiter = Limiter::venkatakrishnan_wang;
   double limiter_k = 0.05;       // K of the limiter (see Limiter; about 0.02..0.2 for _wang,
                                  // 0.3..10 for the local form)
-  // Limited shock solutions often stop converging in a limit cycle of the limiter (1e-4..1e-6);
-  // freezing the limiter values removes it (as SU2's LIMITER_ITER). The limiter freezes when the
-  // density residual has dropped freeze_limiter_orders below its first value, or, once the CFL has
-  // reached cfl_max, when it has not reached a new minimum for freeze_limiter_stall iterations.
+  // Limited shock solutions often stop converging in a limit cycle of the limiter (1e-4..1e-6), or
+  // creep; freezing the limiter values removes it (as SU2's LIMITER_ITER). The limiter freezes when
+  // the density residual has dropped freeze_limiter_orders below its first value, or when, with the
+  // CFL at cfl_max for freeze_limiter_stall iterations, it fell by less than a factor 2 over them.
   // 0 disables either rule.
   double freeze_limiter_orders = 2.0;
-  int freeze_limiter_stall = 20;
+  int freeze_limiter_stall = 10;
 
   // Time integration.
   TimeScheme time = TimeScheme::implicit_euler;

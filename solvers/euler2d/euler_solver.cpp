@@ -102,8 +102,7 @@ void EulerSolver::initialise(const std::vector<State>& primitive) {
   time_ = 0.0;
   cfl_ = options_.cfl_start;
   reference_residual_ = 0.0;
-  min_residual_ = 0.0;
-  min_residual_iteration_ = 0;
+  cfl_max_since_ = 0;
   op_.set_limiter_frozen(false);
   initialised_ = true;
 }
@@ -190,13 +189,15 @@ IterationRecord EulerSolver::start_record() {
   // Limiter freezing (euler_options.hpp).
   if (options_.freeze_limiter_orders > 0.0 && orders >= options_.freeze_limiter_orders)
     op_.set_limiter_frozen(true);
-  if (cfl_ >= options_.cfl_max && options_.freeze_limiter_stall > 0) {
-    if (min_residual_ <= 0.0 || rec.residual[0] < min_residual_) {
-      min_residual_ = rec.residual[0];
-      min_residual_iteration_ = rec.iteration;
-    } else if (rec.iteration - min_residual_iteration_ >= options_.freeze_limiter_stall) {
-      op_.set_limiter_frozen(true);
-    }
+  if (cfl_ < options_.cfl_max) {
+    cfl_max_since_ = 0;
+  } else if (cfl_max_since_ == 0) {
+    cfl_max_since_ = rec.iteration;
+  }
+  const int stall = options_.freeze_limiter_stall;
+  if (stall > 0 && cfl_max_since_ > 0 && rec.iteration - cfl_max_since_ >= stall) {
+    const double before = history_[static_cast<std::size_t>(rec.iteration - stall - 1)].residual[0];
+    if (rec.residual[0] > 0.5 * before) op_.set_limiter_frozen(true);
   }
   rec.limiter_frozen = op_.limiter_frozen();
   return rec;
@@ -333,7 +334,6 @@ SolveReport EulerSolver::solve(const ProgressCallback& progress) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   reference_residual_ = 0.0;
-  min_residual_ = 0.0;
   SolveReport report;
   const bool unsteady = options_.time == TimeScheme::ssp_rk3;
   double first = 0.0;

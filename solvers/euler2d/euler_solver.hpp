@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "euler2d/dual_mesh.hpp"
 #include "euler2d/euler_options.hpp"
 #include "euler2d/executor.hpp"
@@ -125,8 +126,7 @@ class EulerSolver {
   double time_ = 0.0;
   double cfl_ = 0.0;
   double reference_residual_ = 0.0;  // first density residual of the current solve()
-  double min_residual_ = 0.0;        // smallest density residual since the CFL reached cfl_max
-  int min_residual_iteration_ = 0;
+  int cfl_max_since_ = 0;            // iteration from which the CFL has been at cfl_max (0: not)
   bool initialised_ = false;
 };
 

@@ -146,6 +146,25 @@ Mesh2 cylinder_mesh(int n_theta, int nr, double r0, double r1, double jitter, un
   });
 }
 
+Mesh2 bump_mesh(int ni, int nj, double jitter, unsigned seed) {
+  REBAY_CHECK((ni - 1) % 3 == 0, "bump_mesh: ni - 1 must be divisible by 3");
+  GridSpec g;
+  g.ni = ni;
+  g.nj = nj;
+  g.jitter = jitter;
+  g.random_diagonals = jitter > 0.0;
+  g.seed = seed;
+  g.right = "outflow";
+  g.left = "inflow";
+  const double radius = (0.25 + 0.01) / 0.2;  // arc through (0, 0), (0.5, 0.1), (1, 0)
+  return structured_mesh(g, [=](double s, double t) {
+    const double x = -1.0 + 3.0 * s;
+    const double y_wall =
+        x > 0.0 && x < 1.0 ? std::sqrt(radius * radius - (x - 0.5) * (x - 0.5)) - (radius - 0.1) : 0.0;
+    return Vec2(x, y_wall + t * (1.0 - y_wall));
+  });
+}
+
 double naca0012_half_thickness(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return 0.6 * (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -

@@ -36,6 +36,11 @@ Mesh2 wedge_mesh(int ni, int nj, double angle_deg, double jitter, unsigned seed)
 // nr ~ n_theta ln(r1/r0) / 2 pi). Markers: "wall" (r = r0), "farfield" (r = r1).
 Mesh2 cylinder_mesh(int n_theta, int nr, double r0, double r1, double jitter, unsigned seed);
 
+// Ni's channel with a 10% circular-arc bump: x in [-1, 2], height 1, the bump on 0 <= x <= 1 of
+// thickness 0.1. Markers "bottom", "top" (walls), "inflow" (x = -1), "outflow" (x = 2). (ni - 1)
+// must be divisible by 3 so that the bump ends are grid points.
+Mesh2 bump_mesh(int ni, int nj, double jitter, unsigned seed);
+
 // O-grid around the NACA 0012 (closed trailing edge, chord 1 from (0, 0) to (1, 0)), marched along
 // smoothed normals with geometric growth to about `radius` chords. Markers "airfoil", "farfield".
 Mesh2 naca0012_ogrid(int n_around, int n_normal, double radius);

@@ -1,0 +1,70 @@
+// NACA 0012 at Mach 0.8 and 1.25 degrees (AGARD AR-211 case) on a coarse generated O-grid
+// (128 x 48 points): lift, drag and the upper-surface shock within the acceptance bands of the fixed
+// mesh case. The acceptance figure itself (1e4..3e4 points) is measured by bench/bench_euler.cpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "euler2d/euler_solver.hpp"
+#include "test_meshes.hpp"
+
+namespace rebay::euler2d {
+namespace {
+
+// x/c where the surface Cp, sorted by x over the points of one side, crosses the sonic Cp* from
+// below (suction) to above, aft of x/c = 0.2: the shock position.
+double shock_position(const Mesh2& mesh, const std::vector<double>& cp, bool upper, double cp_star) {
+  std::vector<std::pair<double, double>> side;
+  for (Index f = 0; f < mesh.num_boundary_edges(); ++f) {
+    if (mesh.marker_names[mesh.bedge2marker[f]] != "airfoil") continue;
+    const Index v = mesh.bedge2vert[2 * f];
+    if ((mesh.points[v].y() > 0.0) == upper) side.emplace_back(mesh.points[v].x(), cp[v]);
+  }
+  std::sort(side.begin(), side.end());
+  double x_shock = -1.0;
+  for (std::size_t k = 1; k < side.size(); ++k)
+    if (side[k - 1].first > 0.2 && side[k - 1].second < cp_star && side[k].second >= cp_star) {
+      const double t = (cp_star - side[k - 1].second) / (side[k].second - side[k - 1].second);
+      x_shock = side[k - 1].first + t * (side[k].first - side[k - 1].first);
+    }
+  return x_shock;
+}
+
+TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
+  const Mesh2 mesh = testing::naca0012_ogrid(128, 48, 40.0);
+  EulerOptions o;
+  o.mach = 0.8;
+  o.alpha_deg = 1.25;
+  o.max_iterations = 300;
+  EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
+  solver.setup(mesh);
+  solver.initialise_free_stream();
+  const SolveReport r = solver.solve();
+  const AeroCoefficients c = solver.coefficients();
+  const double g = o.gamma, m2 = o.mach * o.mach;
+  const double cp_star = 2.0 / (g * m2) * (std::pow((2.0 + (g - 1.0) * m2) / (g + 1.0), g / (g - 1.0)) - 1.0);
+  const FlowFields f = solver.fields();
+  const double x_upper = shock_position(mesh, f.pressure_coefficient, true, cp_star);
+  const double x_lower = shock_position(mesh, f.pressure_coefficient, false, cp_star);
+  std::printf("[naca0012 M 0.8 a 1.25, %d points] %d iterations, %.1f orders, %.2f s: CL %.4f CD %.5f "
+              "CM %.4f, shock x/c upper %.3f lower %.3f\n",
+              mesh.num_points(), r.iterations, r.orders, r.seconds, c.cl, c.cd, c.cm, x_upper, x_lower);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_GT(c.cl, 0.33);
+  EXPECT_LT(c.cl, 0.38);
+  EXPECT_GT(c.cd, 0.019);
+  EXPECT_LT(c.cd, 0.027);
+  EXPECT_GT(x_upper, 0.60);
+  EXPECT_LT(x_upper, 0.67);
+  EXPECT_GT(x_lower, 0.25);  // the weaker lower-surface shock
+  EXPECT_LT(x_lower, x_upper);
+  // The history carries CL per iteration; the last one is the reported value.
+  EXPECT_NEAR(solver.history().back().cl, c.cl, 1e-3);
+}
+
+}  // namespace
+}  // namespace rebay::euler2d
