@@ -164,8 +164,11 @@ void write_msh(const std::filesystem::path& path, const MshModel& m, const MeshF
   const int bdim = m.dim - 1;
   const auto domain_tag = static_cast<std::int32_t>(nm + 1);
 
+  REBAY_CHECK(!(options.binary && options.version22),
+              "writing '" << path.string() << "': MSH 2.2 is written in ASCII only; use MSH 4.1 for binary");
   MshOut out(options.binary);
-  out.text(options.binary ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
+  out.text(options.version22 ? "$MeshFormat\n2.2 0 8\n"
+                             : (options.binary ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n"));
   if (options.binary) {
     const std::int32_t one = 1;
     out.str().append(reinterpret_cast<const char*>(&one), sizeof(one));
@@ -191,90 +194,131 @@ void write_msh(const std::filesystem::path& path, const MshModel& m, const MeshF
     out.text(s);
   }
 
-  // $Entities: no points; one curve (2D) or surface (3D) per used marker; one domain entity.
-  out.text("$Entities\n");
-  {
-    const std::size_t counts[4] = {0, m.dim == 2 ? used.size() : 0, m.dim == 2 ? 1 : used.size(),
-                                   m.dim == 3 ? 1u : 0u};
-    for (int d = 0; d < 4; ++d) out.size(counts[d], d < 3 ? ' ' : '\n');
-    for (std::size_t k : used) {
-      BBox box;
+  const std::size_t np = m.points.size();
+  const std::size_t total = nb + ne;
+  if (options.version22) {
+    // MSH 2.2: nodes "tag x y z", elements "tag type 2 physical entity nodes...".
+    std::string& o = out.str();
+    o += "$Nodes\n";
+    append_number(o, static_cast<std::int64_t>(np));
+    o += '\n';
+    for (std::size_t i = 0; i < np; ++i) {
+      append_number(o, static_cast<std::int64_t>(i + 1));
+      for (int d = 0; d < 3; ++d) {
+        o += ' ';
+        append_number(o, m.points[i][d]);
+      }
+      o += '\n';
+    }
+    o += "$EndNodes\n$Elements\n";
+    append_number(o, static_cast<std::int64_t>(total));
+    o += '\n';
+    std::int64_t tag = 1;
+    auto element = [&](int type, std::int64_t physical, std::int64_t entity, const Index* v, int per) {
+      append_number(o, tag++);
+      o += ' ';
+      append_number(o, type);
+      o += " 2 ";
+      append_number(o, physical);
+      o += ' ';
+      append_number(o, entity);
+      for (int j = 0; j < per; ++j) {
+        o += ' ';
+        append_number(o, static_cast<std::int64_t>(v[j]) + 1);
+      }
+      o += '\n';
+    };
+    for (std::size_t k : used)
       for (std::size_t b : marker2belems[k])
-        for (int j = 0; j < m.bper; ++j)
-          box.add(m.points[static_cast<std::size_t>((*m.belem2vert)[b * static_cast<std::size_t>(m.bper) + static_cast<std::size_t>(j)])].data());
-      out.integer(static_cast<std::int32_t>(k + 1));
+        element(m.belem_type, static_cast<std::int64_t>(k + 1), static_cast<std::int64_t>(k + 1),
+                &(*m.belem2vert)[b * static_cast<std::size_t>(m.bper)], m.bper);
+    for (std::size_t e = 0; e < ne; ++e)
+      element(m.elem_type, domain_tag, 1, &(*m.elem2vert)[e * static_cast<std::size_t>(m.per)], m.per);
+    o += "$EndElements\n";
+  } else {
+    // $Entities: no points; one curve (2D) or surface (3D) per used marker; one domain entity.
+    out.text("$Entities\n");
+    {
+      const std::size_t counts[4] = {0, m.dim == 2 ? used.size() : 0, m.dim == 2 ? 1 : used.size(),
+                                     m.dim == 3 ? 1u : 0u};
+      for (int d = 0; d < 4; ++d) out.size(counts[d], d < 3 ? ' ' : '\n');
+      for (std::size_t k : used) {
+        BBox box;
+        for (std::size_t b : marker2belems[k])
+          for (int j = 0; j < m.bper; ++j)
+            box.add(m.points[static_cast<std::size_t>((*m.belem2vert)[b * static_cast<std::size_t>(m.bper) + static_cast<std::size_t>(j)])].data());
+        out.integer(static_cast<std::int32_t>(k + 1));
+        box.write(out);
+        out.size(1);
+        out.integer(static_cast<std::int32_t>(k + 1));
+        out.size(0);  // no bounding entities of lower dimension
+        out.end_line();
+      }
+      BBox box;
+      for (const Vec3& p : m.points) box.add(p.data());
+      out.integer(1);
       box.write(out);
       out.size(1);
-      out.integer(static_cast<std::int32_t>(k + 1));
-      out.size(0);  // no bounding entities of lower dimension
+      out.integer(domain_tag);
+      out.size(used.size());
+      for (std::size_t k : used) out.integer(static_cast<std::int32_t>(k + 1));
       out.end_line();
     }
-    BBox box;
-    for (const Vec3& p : m.points) box.add(p.data());
-    out.integer(1);
-    box.write(out);
-    out.size(1);
-    out.integer(domain_tag);
-    out.size(used.size());
-    for (std::size_t k : used) out.integer(static_cast<std::int32_t>(k + 1));
-    out.end_line();
-  }
-  out.end_section("$EndEntities");
+    out.end_section("$EndEntities");
 
-  // $Nodes: one block, all nodes classified on the domain entity; tags 1..n.
-  const std::size_t np = m.points.size();
-  out.text("$Nodes\n");
-  out.size(np ? 1 : 0);
-  out.size(np);
-  out.size(np ? 1 : 0);
-  out.size(np, '\n');
-  if (np) {
-    out.integer(m.dim);
-    out.integer(1);
-    out.integer(0);
+    // $Nodes: one block, all nodes classified on the domain entity; tags 1..n.
+    out.text("$Nodes\n");
+    out.size(np ? 1 : 0);
+    out.size(np);
+    out.size(np ? 1 : 0);
     out.size(np, '\n');
-    for (std::size_t i = 0; i < np; ++i) out.size(i + 1, '\n');
-    for (const Vec3& p : m.points) {
-      out.real(p.x());
-      out.real(p.y());
-      out.real(p.z(), '\n');
+    if (np) {
+      out.integer(m.dim);
+      out.integer(1);
+      out.integer(0);
+      out.size(np, '\n');
+      for (std::size_t i = 0; i < np; ++i) out.size(i + 1, '\n');
+      for (const Vec3& p : m.points) {
+        out.real(p.x());
+        out.real(p.y());
+        out.real(p.z(), '\n');
+      }
     }
-  }
-  out.end_section("$EndNodes");
+    out.end_section("$EndNodes");
 
-  // $Elements: one block per used marker, then the domain; element tags 1.. in that order.
-  out.text("$Elements\n");
-  const std::size_t total = nb + ne;
-  out.size(used.size() + (ne ? 1 : 0));
-  out.size(total);
-  out.size(total ? 1 : 0);
-  out.size(total, '\n');
-  std::size_t tag = 1;
-  for (std::size_t k : used) {
-    out.integer(bdim);
-    out.integer(static_cast<std::int32_t>(k + 1));
-    out.integer(m.belem_type);
-    out.size(marker2belems[k].size(), '\n');
-    for (std::size_t b : marker2belems[k]) {
-      out.size(tag++);
-      for (int j = 0; j < m.bper; ++j)
-        out.size(static_cast<std::uint64_t>((*m.belem2vert)[b * static_cast<std::size_t>(m.bper) + static_cast<std::size_t>(j)]) + 1);
-      out.end_line();
+    // $Elements: one block per used marker, then the domain; element tags 1.. in that order.
+    out.text("$Elements\n");
+    out.size(used.size() + (ne ? 1 : 0));
+    out.size(total);
+    out.size(total ? 1 : 0);
+    out.size(total, '\n');
+    std::size_t tag = 1;
+    for (std::size_t k : used) {
+      out.integer(bdim);
+      out.integer(static_cast<std::int32_t>(k + 1));
+      out.integer(m.belem_type);
+      out.size(marker2belems[k].size(), '\n');
+      for (std::size_t b : marker2belems[k]) {
+        out.size(tag++);
+        for (int j = 0; j < m.bper; ++j)
+          out.size(static_cast<std::uint64_t>((*m.belem2vert)[b * static_cast<std::size_t>(m.bper) + static_cast<std::size_t>(j)]) + 1);
+        out.end_line();
+      }
     }
-  }
-  if (ne) {
-    out.integer(m.dim);
-    out.integer(1);
-    out.integer(m.elem_type);
-    out.size(ne, '\n');
-    for (std::size_t e = 0; e < ne; ++e) {
-      out.size(tag++);
-      for (int j = 0; j < m.per; ++j)
-        out.size(static_cast<std::uint64_t>((*m.elem2vert)[e * static_cast<std::size_t>(m.per) + static_cast<std::size_t>(j)]) + 1);
-      out.end_line();
+    if (ne) {
+      out.integer(m.dim);
+      out.integer(1);
+      out.integer(m.elem_type);
+      out.size(ne, '\n');
+      for (std::size_t e = 0; e < ne; ++e) {
+        out.size(tag++);
+        for (int j = 0; j < m.per; ++j)
+          out.size(static_cast<std::uint64_t>((*m.elem2vert)[e * static_cast<std::size_t>(m.per) + static_cast<std::size_t>(j)]) + 1);
+        out.end_line();
+      }
     }
+    out.end_section("$EndElements");
   }
-  out.end_section("$EndElements");
 
   std::vector<std::size_t> node_source(np);
   for (std::size_t i = 0; i < np; ++i) node_source[i] = i;

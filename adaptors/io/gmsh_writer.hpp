@@ -8,6 +8,7 @@
 // $NodeData per point field and one $ElementData per cell field (on the domain elements). Gmsh
 // views have 1, 3 or 9 components: 2 components are written as 3, 4 to 8 as 9, padded with zeros;
 // integer fields are written as reals. Written through atomic_file; ASCII numbers round-trip exactly.
+// On request MSH 2.2 ASCII instead: the same physical groups (as element tags), nodes and views.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +23,7 @@ namespace rebay {
 struct GmshWriteOptions {
   bool binary = false;
   std::string domain_name = "domain";
+  bool version22 = false;  // MSH 2.2 ASCII (for older readers such as some gmshToFoam versions)
 };
 
 void write_gmsh(const std::filesystem::path& path, const Mesh2& mesh, const MeshFields& fields = {},

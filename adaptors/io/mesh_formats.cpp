@@ -28,7 +28,8 @@ void write_any(const std::filesystem::path& path, const Mesh& mesh, const MeshFi
     case MeshFormat::Vtu: write_vtu(path, mesh, fields); break;
     case MeshFormat::Su2: write_su2(path, mesh); break;
     case MeshFormat::Gmsh: write_gmsh(path, mesh, fields); break;
-    case MeshFormat::GmshBinary: write_gmsh(path, mesh, fields, GmshWriteOptions{true, "domain"}); break;
+    case MeshFormat::GmshBinary: write_gmsh(path, mesh, fields, GmshWriteOptions{true, "domain", false}); break;
+    case MeshFormat::Gmsh22: write_gmsh(path, mesh, fields, GmshWriteOptions{false, "domain", true}); break;
   }
 }
 
@@ -40,7 +41,8 @@ MeshFormat parse_mesh_format(std::string_view name) {
   if (n == "su2") return MeshFormat::Su2;
   if (n == "msh" || n == "gmsh" || n == "msh41") return MeshFormat::Gmsh;
   if (n == "msh-binary" || n == "gmsh-binary" || n == "msh41-binary") return MeshFormat::GmshBinary;
-  REBAY_FAIL("unknown mesh format '" << name << "'; known formats: vtu, su2, msh, msh-binary");
+  if (n == "msh22") return MeshFormat::Gmsh22;
+  REBAY_FAIL("unknown mesh format '" << name << "'; known formats: vtu, su2, msh, msh-binary, msh22");
 }
 
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
@@ -57,7 +59,8 @@ std::string mesh_format_extension(MeshFormat format) {
     case MeshFormat::Vtu: return ".vtu";
     case MeshFormat::Su2: return ".su2";
     case MeshFormat::Gmsh:
-    case MeshFormat::GmshBinary: return ".msh";
+    case MeshFormat::GmshBinary:
+    case MeshFormat::Gmsh22: return ".msh";
   }
   return "";
 }
@@ -68,6 +71,7 @@ std::string mesh_format_name(MeshFormat format) {
     case MeshFormat::Su2: return "su2";
     case MeshFormat::Gmsh: return "msh";
     case MeshFormat::GmshBinary: return "msh-binary";
+    case MeshFormat::Gmsh22: return "msh22";
   }
   return "";
 }
@@ -106,7 +110,8 @@ MeshData read_mesh(const std::filesystem::path& path) {
       break;
     }
     case MeshFormat::Gmsh:
-    case MeshFormat::GmshBinary: {
+    case MeshFormat::GmshBinary:
+    case MeshFormat::Gmsh22: {
       const GmshMesh msh = read_gmsh(path);
       if (!msh.tets.elem2vert.empty()) {
         out.dim = 3;

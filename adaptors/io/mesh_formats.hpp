@@ -1,8 +1,8 @@
 // One entry point for the mesh files rebay reads and writes, chosen by name or by extension:
 //   .vtu  VTK XML unstructured grid (vtk/vtu_writer.hpp, vtk/vtu_reader.hpp): mesh, markers, fields
 //   .su2  SU2 native (io/su2_writer.hpp): mesh and markers; fields are not part of the format
-//   .msh  Gmsh MSH 4.1, ASCII or binary (io/gmsh_writer.hpp); reads 2.2 and 4.1: mesh, markers,
-//         views as fields
+//   .msh  Gmsh MSH 4.1, ASCII or binary, or 2.2 ASCII (io/gmsh_writer.hpp); reads 2.2 and 4.1:
+//         mesh, markers, views as fields
 // Used by `rebay convert IN OUT` and the output formats of `rebay mesh` / `rebay run`.
 #pragma once
 
@@ -17,10 +17,10 @@
 
 namespace rebay {
 
-enum class MeshFormat { Vtu, Su2, Gmsh, GmshBinary };
+enum class MeshFormat { Vtu, Su2, Gmsh, GmshBinary, Gmsh22 };
 
-// "vtu", "su2", "msh" (= "gmsh", "msh41"), "msh-binary" (= "gmsh-binary", "msh41-binary");
-// an Error listing these for anything else.
+// "vtu", "su2", "msh" (= "gmsh", "msh41"), "msh-binary" (= "gmsh-binary", "msh41-binary"),
+// "msh22" (MSH 2.2 ASCII); an Error listing these for anything else.
 MeshFormat parse_mesh_format(std::string_view name);
 // From the extension (.vtu, .su2, .msh -> ASCII MSH); an Error naming the file otherwise.
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path);

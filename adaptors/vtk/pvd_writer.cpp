@@ -15,13 +15,16 @@ namespace rebay {
 
 namespace {
 
+// `file` (absolute, or relative to the working directory like any path) relative to the PVD's
+// directory, as ParaView resolves it.
 std::string relative_name(const std::filesystem::path& file, const std::filesystem::path& pvd) {
-  if (file.is_relative()) return file.generic_string();
   std::error_code ec;
+  const auto abs_file = std::filesystem::absolute(file, ec);
+  if (ec) return file.generic_string();
   const auto base = std::filesystem::absolute(pvd, ec).parent_path();
   if (ec) return file.generic_string();
-  const auto rel = std::filesystem::relative(file, base, ec);
-  return (ec || rel.empty()) ? file.generic_string() : rel.generic_string();
+  const auto rel = abs_file.lexically_normal().lexically_relative(base.lexically_normal());
+  return rel.empty() ? abs_file.generic_string() : rel.generic_string();
 }
 
 // The shortest decimal that reads back as the same double (vtkXMLDataElement prints 6 digits).

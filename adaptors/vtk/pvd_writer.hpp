@@ -15,7 +15,8 @@ namespace rebay {
 
 struct PvdEntry {
   double timestep = 0.0;          // the cycle number, or a physical time
-  std::filesystem::path file;     // a VTU; written relative to the PVD's directory when possible
+  std::filesystem::path file;     // a VTU (a path as usual: absolute or relative to the working
+                                  // directory); written relative to the PVD's directory
   int part = 0;
 };
 

@@ -111,7 +111,8 @@ class TempDir {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
-  ~TempDir() {
+  ~TempDir() {  // REBAY_KEEP_TEST_FILES=1 keeps the files for a look
+    if (std::getenv("REBAY_KEEP_TEST_FILES") != nullptr) return;
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
   }

@@ -3,7 +3,11 @@
 #include <cmath>
 #include <set>
 
+#include "io/boundary_domain.hpp"
 #include "io/gmsh_reader.hpp"
+#include "io/su2_reader.hpp"
+#include "io/su2_writer.hpp"
+#include "rebay/mesher.hpp"
 #include "io/gmsh_writer.hpp"
 #include "io_test_util.hpp"
 
@@ -31,6 +35,9 @@ MeshFields point_and_cell_fields(const Mesh2& m) {
   return f;
 }
 
+// The file names of the three variants written: 4.1 ASCII, 4.1 binary, 2.2 ASCII.
+const char* const kVariantNames[3] = {"v41.msh", "v41_binary.msh", "v22.msh"};
+
 // Runs gmsh; returns its output, failing the test if it fails.
 std::string gmsh(const std::string& args) {
   const auto [code, out] = test::run("gmsh " + args);
@@ -42,11 +49,12 @@ TEST(Gmsh, RoundTrip2DAsciiAndBinary) {
   const test::TempDir dir("msh_round");
   const Mesh2 mesh = test::square_mesh(5);
   const MeshFields fields = point_and_cell_fields(mesh);
-  for (bool binary : {false, true}) {
-    const auto path = dir / (binary ? "b.msh" : "a.msh");
-    write_gmsh(path, mesh, fields, GmshWriteOptions{binary, "fluid"});
+  for (int variant = 0; variant < 3; ++variant) {  // 4.1 ASCII, 4.1 binary, 2.2 ASCII
+    const bool binary = variant == 1;
+    const auto path = dir / kVariantNames[variant];
+    write_gmsh(path, mesh, fields, GmshWriteOptions{binary, "fluid", variant == 2});
     const GmshMesh msh = read_gmsh(path);
-    EXPECT_EQ(msh.version, 4.1);
+    EXPECT_EQ(msh.version, variant == 2 ? 2.2 : 4.1);
     EXPECT_EQ(msh.binary, binary);
     MeshFields back_fields;
     const Mesh2 back = gmsh_to_mesh2(msh, &back_fields);
@@ -79,7 +87,7 @@ TEST(Gmsh, RoundTrip3D) {
   const Mesh3 mesh = test::cube_mesh(2);
   for (bool binary : {false, true}) {
     const auto path = dir / (binary ? "b.msh" : "a.msh");
-    write_gmsh(path, mesh, {}, GmshWriteOptions{binary, "domain"});
+    write_gmsh(path, mesh, {}, GmshWriteOptions{binary, "domain", false});
     const Mesh3 back = gmsh_to_mesh3(read_gmsh(path));
     EXPECT_EQ(back.points, mesh.points);
     EXPECT_EQ(back.tet2vert, mesh.tet2vert);
@@ -101,9 +109,10 @@ TEST(Gmsh, RoundTrip3D) {
 TEST(Gmsh, GmshCheckAcceptsOurFiles) {
   const test::TempDir dir("msh_check");
   const Mesh2 mesh = test::square_mesh(4);
-  for (bool binary : {false, true}) {
-    const auto path = dir / (binary ? "b.msh" : "a.msh");
-    write_gmsh(path, mesh, point_and_cell_fields(mesh), GmshWriteOptions{binary, "domain"});
+  for (int variant = 0; variant < 3; ++variant) {  // 4.1 ASCII, 4.1 binary, 2.2 ASCII
+    const bool binary = variant == 1;
+    const auto path = dir / kVariantNames[variant];
+    write_gmsh(path, mesh, point_and_cell_fields(mesh), GmshWriteOptions{binary, "domain", variant == 2});
     const std::string out = gmsh("-check " + path.string());
     EXPECT_TRUE(contains(out, "25 nodes")) << out;
     EXPECT_TRUE(contains(out, "48 elements")) << out;  // 32 triangles + 16 lines
@@ -111,7 +120,7 @@ TEST(Gmsh, GmshCheckAcceptsOurFiles) {
     EXPECT_FALSE(contains(out, "Error")) << out;
     EXPECT_FALSE(contains(out, "Warning")) << out;
     // Gmsh reads it and saves it again (with our physical groups) in MSH 2.2.
-    const auto again = dir / (binary ? "b22.msh" : "a22.msh");
+    const auto again = dir / (std::string("again_") + kVariantNames[variant]);
     gmsh(path.string() + " -save -format msh22 -o " + again.string());
     const Mesh2 back = gmsh_to_mesh2(read_gmsh(again));
     EXPECT_EQ(back.num_points(), mesh.num_points());
@@ -126,9 +135,14 @@ TEST(Gmsh, MeshioReadsPointsCellsNamesAndData) {
   if (py.empty()) GTEST_SKIP() << "python3-meshio is not installed";
   const test::TempDir dir("msh_meshio");
   const Mesh2 mesh = test::square_mesh(4);
-  for (bool binary : {false, true}) {
-    const auto path = dir / (binary ? "b.msh" : "a.msh");
-    write_gmsh(path, mesh, point_and_cell_fields(mesh), GmshWriteOptions{binary, "domain"});
+  for (int variant = 0; variant < 3; ++variant) {  // 4.1 ASCII, 4.1 binary, 2.2 ASCII
+    const bool binary = variant == 1;
+    const auto path = dir / kVariantNames[variant];
+    // (meshio 5.0 cannot read $ElementData in MSH 2.2 files at all, Gmsh's own included: it splits
+    // the values by the length of its (type, cells) tuples; so only point data for 2.2.)
+    MeshFields fields = point_and_cell_fields(mesh);
+    if (variant == 2) fields.cell_fields.clear();
+    write_gmsh(path, mesh, fields, GmshWriteOptions{binary, "domain", variant == 2});
     const std::string script =
         "import meshio\n"
         "m = meshio.read('" + path.string() + "')\n"
@@ -136,19 +150,30 @@ TEST(Gmsh, MeshioReadsPointsCellsNamesAndData) {
         "for b in m.cells: print('cells', b.type, len(b.data))\n"
         "for k in sorted(m.field_data): print('name', k, list(m.field_data[k]))\n"
         "for k in sorted(m.cell_sets): print('set', k, sum(len(x) for x in m.cell_sets[k] if x is not None))\n"
+        "import collections\n"
+        "for b, t in zip(m.cells, m.cell_data['gmsh:physical']):\n"
+        "    print('physical', b.type, dict(sorted(collections.Counter(t.tolist()).items())))\n"
         "print('h', m.point_data['h'].shape, m.point_data['h'][7])\n";
     test::write_text(dir / "check.py", script);
     const auto [code, out] = test::run(py + " " + (dir / "check.py").string());
     ASSERT_EQ(code, 0) << out;
     EXPECT_TRUE(contains(out, "points 25")) << out;
     EXPECT_TRUE(contains(out, "cells triangle 32")) << out;
-    EXPECT_TRUE(contains(out, "cells line 4")) << out;
+    EXPECT_TRUE(contains(out, variant == 2 ? "cells line 16" : "cells line 4")) << out;  // 4.1: a block per curve
     EXPECT_TRUE(contains(out, "name bottom [1, 1]")) << out;
     EXPECT_TRUE(contains(out, "name left [4, 1]")) << out;
     EXPECT_TRUE(contains(out, "name domain [5, 2]")) << out;
-    EXPECT_TRUE(contains(out, "set wall") == false) << out;
-    EXPECT_TRUE(contains(out, "set top 4")) << out;
-    EXPECT_TRUE(contains(out, "set domain 32")) << out;
+    if (variant == 2) {
+      EXPECT_TRUE(contains(out, "physical line {1: 4, 2: 4, 3: 4, 4: 4}")) << out;
+    } else {
+      for (int k = 1; k <= 4; ++k)
+        EXPECT_TRUE(contains(out, "physical line {" + std::to_string(k) + ": 4}")) << out;
+    }
+    EXPECT_TRUE(contains(out, "physical triangle {5: 32}")) << out;
+    if (variant != 2) {  // meshio builds named cell sets from MSH 4.1 only
+      EXPECT_TRUE(contains(out, "set top 4")) << out;
+      EXPECT_TRUE(contains(out, "set domain 32")) << out;
+    }
     EXPECT_TRUE(contains(out, "h (25,)")) << out;
   }
 }
@@ -186,6 +211,42 @@ TEST(Gmsh, GmshMadeBoundaryMeshAsClosedCurves) {
       }
       EXPECT_EQ(static_cast<std::size_t>(b.num_edges()), b.points.size());  // closed loops
     }
+  }
+}
+
+// The end-to-end case: a boundary made by Gmsh, meshed by rebay, written as SU2 with the
+// physical curves as markers, read back.
+TEST(Gmsh, GmshBoundaryMeshedByRebayKeepsMarkers) {
+  const test::TempDir dir("msh_meshed");
+  gmsh("-1 -format msh41 " + kGeo.string() + " -o " + (dir / "b.msh").string());
+  const BoundaryCurves2 curves = read_gmsh_boundary(dir / "b.msh");
+  for (bool keep : {false, true}) {
+    SCOPED_TRACE(keep ? "keep all vertices" : "re-sampled");
+    const Domain domain = boundary_to_domain(curves, BoundaryToDomainOptions{30.0, keep});
+    ASSERT_EQ(domain.loops.size(), 2u);
+    EXPECT_EQ(domain.loops[0].name, "farfield");  // the outer loop first
+    EXPECT_EQ(domain.loops[0].pieces.size(), keep ? curves.loop2vert[0].size() : 4u);  // split at the corners
+    const UniformSizeField size(0.25);
+    const Mesh2 mesh = to_mesh2(generate_mesh(domain, size, MesherOptions{}));
+    write_su2(dir / "m.su2", mesh);
+    const Mesh2 back = read_su2(dir / "m.su2").mesh2;
+    ASSERT_EQ(back.marker_names.size(), 2u);
+    std::size_t wall = 0, farfield = 0;
+    for (Index e = 0; e < back.num_boundary_edges(); ++e) {
+      const std::string& name = back.marker_names[back.bedge2marker[e]];
+      const Vec2& a = back.points[back.bedge2vert[2 * e]];
+      if (name == "wall") {
+        ++wall;
+        EXPECT_NEAR(a.norm(), 0.5, 0.01);  // on the file's polygon inscribed in the circle
+      } else {
+        ASSERT_EQ(name, "farfield");
+        ++farfield;
+        EXPECT_NEAR(std::max(std::abs(a.x()), std::abs(a.y())), 2.0, 1e-12);
+      }
+    }
+    EXPECT_GE(farfield, 4u * 16u);  // 16 / 0.25 per side at least roughly
+    EXPECT_GE(wall, keep ? curves.loop2vert[1].size() : 12u);
+    EXPECT_GT(back.num_triangles(), 300);
   }
 }
 
@@ -289,7 +350,7 @@ TEST(Gmsh, BadInputNamesFileAndLine) {
   }
   // A truncated binary file (cut inside $Nodes) names the line and the byte.
   const Mesh2 mesh = test::square_mesh(3);
-  write_gmsh(dir / "full.msh", mesh, {}, GmshWriteOptions{true, "domain"});
+  write_gmsh(dir / "full.msh", mesh, {}, GmshWriteOptions{true, "domain", false});
   const std::string full = test::read_text(dir / "full.msh");
   const std::size_t cut = full.find("$Nodes") + 100;
   test::write_text(dir / "cut.msh", full.substr(0, cut));

@@ -28,7 +28,8 @@ TEST(MeshFormats, FormatNamesAndExtensions) {
   EXPECT_EQ(mesh_format_from_extension("a/b.Msh"), MeshFormat::Gmsh);
   EXPECT_EQ(mesh_format_extension(MeshFormat::GmshBinary), ".msh");
   const std::string e = error_of([] { parse_mesh_format("cgns"); });
-  EXPECT_TRUE(contains(e, "'cgns'") && contains(e, "vtu, su2, msh, msh-binary")) << e;
+  EXPECT_EQ(parse_mesh_format("msh22"), MeshFormat::Gmsh22);
+  EXPECT_TRUE(contains(e, "'cgns'") && contains(e, "vtu, su2, msh, msh-binary, msh22")) << e;
   const std::string x = error_of([] { mesh_format_from_extension("mesh.stl"); });
   EXPECT_TRUE(contains(x, "mesh.stl") && contains(x, ".vtu, .su2 or .msh")) << x;
 }
@@ -46,7 +47,8 @@ TEST(MeshFormats, ConvertChainKeepsMeshMarkersAndFields) {
   convert_mesh(dir / "a.msh", dir / "b.su2");
   convert_mesh(dir / "b.su2", dir / "c.msh", MeshFormat::GmshBinary);
   convert_mesh(dir / "c.msh", dir / "d.vtu");
-  for (const char* name : {"start.vtu", "a.msh", "b.su2", "c.msh", "d.vtu"}) {
+  convert_mesh(dir / "start.vtu", dir / "e.msh", MeshFormat::Gmsh22);
+  for (const char* name : {"start.vtu", "a.msh", "b.su2", "c.msh", "d.vtu", "e.msh"}) {
     SCOPED_TRACE(name);
     const MeshData d = read_mesh(dir / name);
     ASSERT_EQ(d.dim, 2);
@@ -54,7 +56,7 @@ TEST(MeshFormats, ConvertChainKeepsMeshMarkersAndFields) {
     EXPECT_EQ(d.mesh2.tri2vert, mesh.tri2vert);
     EXPECT_EQ(edges_of(d.mesh2), edges_of(mesh));
     const std::string n = name;
-    if (n == "a.msh" || n == "start.vtu") {  // the SU2 step drops fields
+    if (n == "a.msh" || n == "start.vtu" || n == "e.msh") {  // the SU2 step drops fields
       ASSERT_EQ(d.fields.point_fields.size(), 1u);
       EXPECT_EQ(d.fields.point_fields[0].real(), h);
     }

@@ -297,7 +297,12 @@ TEST(Pvd, CollectionListsCyclesAndIsReadableXml) {
       EXPECT_EQ(grid->GetNumberOfCells(), mesh.num_triangles());
     }
   }
-  write_pvd(dir / "t.pvd", {{0.125, "a.vtu", 0}, {1e-7, "sub/b.vtu", 1}});
+  write_pvd(dir / "t.pvd", {{0.125, dir / "a.vtu", 0}, {1e-7, dir / "sub/b.vtu", 1}});
+  // A path relative to the working directory is rewritten relative to the PVD.
+  const auto from_cwd = std::filesystem::relative(dir / "c.vtu");
+  ASSERT_TRUE(from_cwd.is_relative());
+  write_pvd(dir / "r.pvd", {{0.0, from_cwd, 0}});
+  EXPECT_TRUE(contains(test::read_text(dir / "r.pvd"), "file=\"c.vtu\"")) << test::read_text(dir / "r.pvd");
   const std::string text = test::read_text(dir / "t.pvd");
   EXPECT_TRUE(contains(text, "timestep=\"0.125\"")) << text;
   EXPECT_TRUE(contains(text, "timestep=\"1e-07\"")) << text;
