@@ -121,3 +121,26 @@ TEST(Cli, CaseErrorsNameTheFileTheLineAndTheKey) {
 
 }  // namespace
 }  // namespace rebay
+
+namespace rebay {
+namespace {
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Cli, MeshingIsDeterministic) {
+  const auto a = testing::fresh_directory("determinism_a");
+  const auto b = testing::fresh_directory("determinism_b");
+  const std::string mesh_case = std::string(REBAY_SOURCE_DIR) + "/cases/multi_element_airfoil";
+  ASSERT_EQ(testing::run_rebay("mesh " + mesh_case + " -o " + a.string()).exit_code, 0);
+  ASSERT_EQ(testing::run_rebay("mesh " + mesh_case + " -o " + b.string()).exit_code, 0);
+  const std::string va = file_bytes(a / "mesh.vtu"), vb = file_bytes(b / "mesh.vtu");
+  EXPECT_GT(va.size(), 10000u);
+  EXPECT_TRUE(va == vb) << "two runs wrote different mesh.vtu files";
+  EXPECT_TRUE(file_bytes(a / "quality.json") == file_bytes(b / "quality.json"));
+}
+
+}  // namespace
+}  // namespace rebay
