@@ -17,12 +17,6 @@ inline double segment_distance2(const Vec2& x, const Vec2& a, const Vec2& b) {
   return (a + t * ab - x).squaredNorm();
 }
 
-inline double box_distance(const Vec2& p, double x0, double y0, double x1, double y1) {
-  const double dx = std::max(std::max(x0 - p.x(), 0.0), p.x() - x1);
-  const double dy = std::max(std::max(y0 - p.y(), 0.0), p.y() - y1);
-  return std::sqrt(dx * dx + dy * dy);
-}
-
 }  // namespace
 
 double DistanceSizeLaw::saturation_distance() const {
@@ -38,99 +32,88 @@ void DistanceSizeLaw::check() const {
   REBAY_CHECK(dmin >= 0.0 && std::isfinite(dmin), "dmin must be a finite number >= 0, got " << dmin);
 }
 
-SegmentDistance::SegmentDistance(std::vector<std::pair<Vec2, Vec2>> segments)
-    : segments_(std::move(segments)) {
-  REBAY_CHECK(!segments_.empty(), "distance: there are no curve segments to measure from");
-  Box2 box;
-  for (const auto& [a, b] : segments_) {
+SegmentDistance::SegmentDistance(std::vector<std::pair<Vec2, Vec2>> segments) {
+  REBAY_CHECK(!segments.empty(), "distance: there are no curve segments to measure from");
+  for (const auto& [a, b] : segments)
     REBAY_CHECK(std::isfinite(a.x()) && std::isfinite(a.y()) && std::isfinite(b.x()) &&
                     std::isfinite(b.y()),
                 "distance: a curve point has a non-finite coordinate");
+  segments_ = std::move(segments);
+  std::vector<Index> ids(segments_.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<Index>(i);
+  nodes_.reserve(ids.size() / 2 + 1);
+  build(ids, 0, ids.size());
+  std::vector<std::pair<Vec2, Vec2>> ordered(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) ordered[k] = segments_[static_cast<std::size_t>(ids[k])];
+  segments_ = std::move(ordered);
+}
+
+Index SegmentDistance::build(std::vector<Index>& ids, std::size_t lo, std::size_t hi) {
+  constexpr std::size_t kLeafSize = 4;
+  Box2 box;
+  for (std::size_t k = lo; k < hi; ++k) {
+    const auto& [a, b] = segments_[static_cast<std::size_t>(ids[k])];
     box.extend(a), box.extend(b);
   }
-  const Vec2 extent = box.size();
-  const double n = static_cast<double>(segments_.size());
-  const double longest = std::max(extent.x(), extent.y());
-  cell_ = std::max({std::sqrt(extent.x() * extent.y() / n), longest / n, 1e-300});
-  if (longest == 0.0) cell_ = 1.0;
-  nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_)));
-  origin_ = box.lo;
-
-  auto cell_range = [&](double lo, double hi, int n_cells, double o, int& c0, int& c1) {
-    c0 = std::clamp(static_cast<int>(std::floor((lo - o) / cell_)), 0, n_cells - 1);
-    c1 = std::clamp(static_cast<int>(std::floor((hi - o) / cell_)), 0, n_cells - 1);
-  };
-  // Two passes (count, fill) into CSR arrays; a segment goes into every bucket its box touches.
-  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-  cell2seg_offset_.assign(cells + 1, 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<Index> fill;
-    if (pass == 1) {
-      for (std::size_t c = 0; c < cells; ++c) cell2seg_offset_[c + 1] += cell2seg_offset_[c];
-      cell2seg_.resize(static_cast<std::size_t>(cell2seg_offset_[cells]));
-      fill.assign(cell2seg_offset_.begin(), cell2seg_offset_.end() - 1);
-    }
-    for (std::size_t s = 0; s < segments_.size(); ++s) {
-      const auto& [a, b] = segments_[s];
-      int i0, i1, j0, j1;
-      cell_range(std::min(a.x(), b.x()), std::max(a.x(), b.x()), nx_, origin_.x(), i0, i1);
-      cell_range(std::min(a.y(), b.y()), std::max(a.y(), b.y()), ny_, origin_.y(), j0, j1);
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) {
-          const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
-                                static_cast<std::size_t>(i);
-          if (pass == 0)
-            ++cell2seg_offset_[c + 1];
-          else
-            cell2seg_[static_cast<std::size_t>(fill[c]++)] = static_cast<Index>(s);
-        }
-    }
+  const Index id = static_cast<Index>(nodes_.size());
+  nodes_.push_back(Node{box.lo.x(), box.lo.y(), box.hi.x(), box.hi.y(), static_cast<Index>(lo), 0,
+                        kNone, kNone});
+  if (hi - lo <= kLeafSize) {
+    nodes_[static_cast<std::size_t>(id)].count = static_cast<Index>(hi - lo);
+    return id;
   }
+  // Median split of the segments' midpoints along the longer side of the box.
+  const int axis = box.size().x() >= box.size().y() ? 0 : 1;
+  const std::size_t mid = lo + (hi - lo) / 2;
+  std::nth_element(ids.begin() + static_cast<std::ptrdiff_t>(lo),
+                   ids.begin() + static_cast<std::ptrdiff_t>(mid),
+                   ids.begin() + static_cast<std::ptrdiff_t>(hi), [&](Index p, Index q) {
+                     const auto& sp = segments_[static_cast<std::size_t>(p)];
+                     const auto& sq = segments_[static_cast<std::size_t>(q)];
+                     return sp.first[axis] + sp.second[axis] < sq.first[axis] + sq.second[axis];
+                   });
+  const Index left = build(ids, lo, mid);
+  const Index right = build(ids, mid, hi);
+  nodes_[static_cast<std::size_t>(id)].left = left;
+  nodes_[static_cast<std::size_t>(id)].right = right;
+  return id;
 }
 
 double SegmentDistance::distance(const Vec2& x, double cap) const {
-  const double gx1 = origin_.x() + cell_ * nx_, gy1 = origin_.y() + cell_ * ny_;
-  if (box_distance(x, origin_.x(), origin_.y(), gx1, gy1) >= cap) return cap;
-  const int cx = std::clamp(static_cast<int>(std::floor((x.x() - origin_.x()) / cell_)), 0, nx_ - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor((x.y() - origin_.y()) / cell_)), 0, ny_ - 1);
-  double best2 = cap < std::numeric_limits<double>::infinity() ? cap * cap : cap;
-  auto visit = [&](int i, int j) {
-    const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
-                          static_cast<std::size_t>(i);
-    for (Index k = cell2seg_offset_[c]; k < cell2seg_offset_[c + 1]; ++k) {
-      const auto& [a, b] = segments_[static_cast<std::size_t>(cell2seg_[static_cast<std::size_t>(k)])];
-      best2 = std::min(best2, segment_distance2(x, a, b));
-    }
+  // Start from the previous query's nearest segment: in coherent order it is near the answer.
+  Index best_segment = hint_.load(std::memory_order_relaxed);
+  const auto& [ha, hb] = segments_[static_cast<std::size_t>(best_segment)];
+  double best2 = segment_distance2(x, ha, hb);
+  const double cap2 = cap < std::numeric_limits<double>::infinity() ? cap * cap : cap;
+  if (!(best2 < cap2)) best2 = cap2;
+  auto node_distance2 = [&](const Node& n) {
+    const double dx = std::max(std::max(n.x0 - x.x(), 0.0), x.x() - n.x1);
+    const double dy = std::max(std::max(n.y0 - x.y(), 0.0), x.y() - n.y1);
+    return dx * dx + dy * dy;
   };
-  for (int r = 0;; ++r) {
-    const int i0 = cx - r, i1 = cx + r, j0 = cy - r, j1 = cy + r;
-    // The ring of buckets at Chebyshev distance r, clipped to the grid.
-    for (int i = std::max(i0, 0); i <= std::min(i1, nx_ - 1); ++i) {
-      if (j0 >= 0) visit(i, j0);
-      if (j1 < ny_ && j1 != j0) visit(i, j1);
+  Index stack[96];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (node_distance2(n) >= best2) continue;
+    if (n.count > 0) {
+      for (Index k = n.first; k < n.first + n.count; ++k) {
+        const auto& [a, b] = segments_[static_cast<std::size_t>(k)];
+        const double d2 = segment_distance2(x, a, b);
+        if (d2 < best2) best2 = d2, best_segment = k;
+      }
+      continue;
     }
-    for (int j = std::max(j0 + 1, 0); j <= std::min(j1 - 1, ny_ - 1); ++j) {
-      if (i0 >= 0) visit(i0, j);
-      if (i1 < nx_ && i1 != i0) visit(i1, j);
-    }
-    // The unvisited buckets lie in up to four strips around the visited square; stop when none of
-    // them can hold a closer segment.
-    const int vi0 = std::max(i0, 0), vi1 = std::min(i1, nx_ - 1);
-    const int vj0 = std::max(j0, 0), vj1 = std::min(j1, ny_ - 1);
-    if (vi0 == 0 && vj0 == 0 && vi1 == nx_ - 1 && vj1 == ny_ - 1) break;
-    const double ox = origin_.x(), oy = origin_.y();
-    double bound = std::numeric_limits<double>::infinity();
-    if (vi0 > 0) bound = std::min(bound, box_distance(x, ox, oy, ox + cell_ * vi0, gy1));
-    if (vi1 < nx_ - 1) bound = std::min(bound, box_distance(x, ox + cell_ * (vi1 + 1), oy, gx1, gy1));
-    if (vj0 > 0)
-      bound = std::min(bound, box_distance(x, ox + cell_ * vi0, oy, ox + cell_ * (vi1 + 1),
-                                           oy + cell_ * vj0));
-    if (vj1 < ny_ - 1)
-      bound = std::min(bound, box_distance(x, ox + cell_ * vi0, oy + cell_ * (vj1 + 1),
-                                           ox + cell_ * (vi1 + 1), gy1));
-    if (bound * bound >= best2) break;
+    const Node& l = nodes_[static_cast<std::size_t>(n.left)];
+    const Node& r = nodes_[static_cast<std::size_t>(n.right)];
+    const double dl = node_distance2(l), dr = node_distance2(r);
+    const bool left_first = dl <= dr;
+    const double d_first = left_first ? dl : dr, d_second = left_first ? dr : dl;
+    if (d_second < best2) stack[top++] = left_first ? n.right : n.left;
+    if (d_first < best2) stack[top++] = left_first ? n.left : n.right;
   }
+  hint_.store(best_segment, std::memory_order_relaxed);
   return std::min(cap, std::sqrt(best2));
 }
 

@@ -2,11 +2,14 @@
 //
 //   h(x) = min( hmax, h0 + growth * max(0, d(x) - dmin) ),   d(x) = distance to chosen curves.
 //
-// SegmentDistance answers d(x) with a uniform bucket grid over the segments and a ring search that
-// stops as soon as no unvisited bucket can be closer (or once d exceeds the distance at which the law
-// saturates at hmax), so a query costs a few segment tests in the mesher's coherent order.
+// SegmentDistance answers d(x) with a bounding-volume tree over the segments and a branch-and-bound
+// search that starts from the segment nearest to the previous query (a relaxed atomic hint, shared by
+// threads without locks) and prunes every node farther than the best segment so far or than the
+// distance at which the law saturates at hmax; a query in the mesher's coherent order costs a few
+// box and segment tests.
 #pragma once
 
+#include <atomic>
 #include <limits>
 #include <span>
 #include <string>
@@ -42,12 +45,16 @@ class SegmentDistance {
   std::size_t num_segments() const { return segments_.size(); }
 
  private:
-  std::vector<std::pair<Vec2, Vec2>> segments_;
-  Vec2 origin_;
-  double cell_ = 1.0;
-  int nx_ = 1, ny_ = 1;
-  std::vector<Index> cell2seg_offset_;  // CSR: nx * ny + 1
-  std::vector<Index> cell2seg_;
+  struct Node {
+    double x0, y0, x1, y1;  // bounding box of the node's segments
+    Index first, count;     // a leaf: segments [first, first + count); else count = 0 and
+    Index left, right;      //   children left, right
+  };
+  Index build(std::vector<Index>& ids, std::size_t lo, std::size_t hi);
+
+  std::vector<std::pair<Vec2, Vec2>> segments_;  // in tree order
+  std::vector<Node> nodes_;
+  mutable std::atomic<Index> hint_{0};           // the segment nearest to the last query
 };
 
 // The segments of the curves whose marker is in `markers` (all curves if `markers` is empty).

@@ -10,11 +10,14 @@
 //
 //   h_g(x) = min( h(x), min_j ( h(y_j) + g |x - y_j| ) )
 //
-// over the samples y_j, found by a branch-and-bound search of the quadtree (each node knows the
-// smallest sample below it). The second term is exactly g-Lipschitz; keeping h(x) in the minimum
-// makes h_g equal to h wherever h is already graded (no bumps between samples). The inequality is
+// over the samples y_j. The second term is exactly g-Lipschitz; keeping h(x) in the minimum makes
+// h_g equal to h wherever h is already graded (no bumps between samples). The inequality is
 // therefore exact between the samples and holds elsewhere up to the variation of h inside one
 // sample cell at a local minimum of h; a steeper h there is sampled more finely.
+// A sample whose cone lies above another's at its own place lies above it everywhere (triangle
+// inequality), so only the undominated samples are kept (found by a Dijkstra sweep over the
+// quadtree's cells), in a bounding-volume tree that a branch-and-bound query descends, pruning
+// every node whose smallest h plus g times its distance cannot beat the best cone found so far.
 #pragma once
 
 #include <cstdint>
@@ -43,28 +46,29 @@ class GradedSizeField final : public SizeField {
   double lipschitz_bound() const override { return g_; }
 
   double gradation() const { return g_; }
-  std::size_t num_samples() const { return sample_pos_.size(); }
+  std::size_t num_samples() const { return num_samples_; }    // samples of the base field taken
+  std::size_t num_cones() const { return cone_pos_.size(); }   // of which undominated
 
  private:
-  struct Node {
-    double x0, y0, side;  // the square [x0, x0 + side] x [y0, y0 + side]
-    double min_h;         // the smallest sample value in the subtree
-    Index child;          // first of 4 consecutive children, or kNone for a leaf
-    Index leaf;           // leaf id (index into leaf2sample / 5), or kNone
+  struct ConeNode {
+    double x0, y0, x1, y1;  // bounding box of the node's samples
+    double min_h;           // their smallest value
+    Index first, count;     // a leaf: samples [first, first + count); else count = 0 and
+    Index left, right;      //   children left, right
   };
 
-  // The g-cone envelope of the samples below `upper` (returns `upper` if none is lower).
-  double envelope(const Vec2& x, double upper) const;
   void build(const Box2& box);
-  void update_minima();
+  Index build_cone_tree(std::vector<Index>& ids, std::size_t lo, std::size_t hi);
+  // The g-cone envelope of the kept samples, or `upper` if none is lower.
+  double envelope(const Vec2& x, double upper) const;
 
   SizeFieldPtr base_;
   double g_;
   GradationOptions options_;
-  std::vector<Node> nodes_;
-  std::vector<Index> leaf2sample_;  // 5 per leaf: 4 corners, centre
-  std::vector<Vec2> sample_pos_;
-  std::vector<double> sample_h_;
+  std::size_t num_samples_ = 0;
+  std::vector<ConeNode> nodes_;
+  std::vector<Vec2> cone_pos_;  // the kept samples, in tree order
+  std::vector<double> cone_h_;
 };
 
 }  // namespace rebay

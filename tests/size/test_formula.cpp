@@ -55,11 +55,11 @@ TEST(Formula, ThreadsEachUseTheirOwnParser) {
 }
 
 TEST(Formula, ParseErrorsPointAtKeyAndColumn) {
-  // expr = "0.1 + z"   the value (its quote) at column 8; 'z' is character 6 of the expression.
-  const std::string e = create_error("0.1 + z");
+  // expr = "0.1 + w"   the value (its quote) at column 8; 'w' is character 6 of the expression.
+  const std::string e = create_error("0.1 + w");
   EXPECT_NE(e.find("case.toml:12:15: size.expr: the formula does not parse:"), std::string::npos) << e;
-  EXPECT_NE(e.find("\"z\""), std::string::npos) << e;
-  EXPECT_NE(e.find("\n    0.1 + z\n          ^"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"w\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\n    0.1 + w\n          ^"), std::string::npos) << e;
   EXPECT_NE(create_error("0.1 * (x + 1").find("case.toml:12:"), std::string::npos);
   EXPECT_NE(create_error("  ").find("the expression is empty"), std::string::npos);
 }
