@@ -26,6 +26,22 @@ State far_field_state(const State& w_in, const State& w_inf, const Vec2& n, doub
   return State(rho_b, upwind[1] + (un_b - un_up) * nu.x(), upwind[2] + (un_b - un_up) * nu.y(), p_b);
 }
 
+State vortex_far_field_state(const Vec2& x, const Vec2& centre, double circulation, double gamma, double mach,
+                             double alpha_deg) {
+  const double alpha = alpha_deg * 3.14159265358979323846 / 180.0;
+  const Vec2 r = x - centre;
+  const double theta = std::atan2(r.y(), r.x());
+  const double s = std::sin(theta - alpha);
+  const double f = circulation * std::sqrt(1.0 - mach * mach) /
+                   (2.0 * 3.14159265358979323846 * r.norm() * (1.0 - mach * mach * s * s));
+  const double u = mach * std::cos(alpha) + f * std::sin(theta);
+  const double v = mach * std::sin(alpha) - f * std::cos(theta);
+  // Free-stream total enthalpy (c_inf = 1) and entropy (p = rho^gamma / gamma).
+  const double c2 = (gamma - 1.0) * (1.0 / (gamma - 1.0) + 0.5 * mach * mach - 0.5 * (u * u + v * v));
+  const double rho = std::pow(c2, 1.0 / (gamma - 1.0));
+  return State(rho, u, v, rho * c2 / gamma);
+}
+
 State boundary_flux(BcKind kind, const State& w_in, const State& w_inf, const Vec2& n, double gamma) {
   switch (kind) {
     case BcKind::slip_wall:

@@ -119,8 +119,8 @@ void validate(const EulerOptions& o) {
                                         << o.cfl_start << ")");
   REBAY_CHECK(finite(o.cfl_ramp) && o.cfl_ramp >= 1.0,
               "euler option cfl_ramp = " << o.cfl_ramp << " is invalid; it must be >= 1");
-  REBAY_CHECK(finite(o.cfl_min) && o.cfl_min > 0.0 && o.cfl_min <= o.cfl_start,
-              "euler option cfl_min = " << o.cfl_min << " is invalid; allowed (0, cfl_start]");
+  REBAY_CHECK(finite(o.cfl_min) && o.cfl_min > 0.0,
+              "euler option cfl_min = " << o.cfl_min << " is invalid; it must be > 0");
   REBAY_CHECK(o.rk_stages >= 1 && o.rk_stages <= 5,
               "euler option rk_stages = " << o.rk_stages << " is invalid; allowed 1..5");
   REBAY_CHECK(o.max_iterations >= 0,
@@ -131,6 +131,8 @@ void validate(const EulerOptions& o) {
               "euler option absolute_tolerance = " << o.absolute_tolerance << " must be >= 0");
   REBAY_CHECK(finite(o.end_time) && o.end_time >= 0.0,
               "euler option end_time = " << o.end_time << " must be >= 0");
+  REBAY_CHECK(o.time != TimeScheme::ssp_rk3 || o.end_time > 0.0,
+              "euler option end_time = " << o.end_time << ": the unsteady scheme ssp_rk3 needs end_time > 0");
   REBAY_CHECK(finite(o.max_relative_update) && o.max_relative_update > 0.0,
               "euler option max_relative_update = " << o.max_relative_update << " must be > 0");
   REBAY_CHECK(o.linear_max_iterations >= 1,
@@ -149,6 +151,8 @@ void validate(const EulerOptions& o) {
               "euler option freeze_limiter_orders = " << o.freeze_limiter_orders << " must be >= 0");
   REBAY_CHECK(o.freeze_limiter_stall >= 0,
               "euler option freeze_limiter_stall = " << o.freeze_limiter_stall << " must be >= 0");
+  REBAY_CHECK(!o.far_field_vortex || o.mach < 1.0,
+              "euler option far_field_vortex needs a subsonic free stream (mach = " << o.mach << ")");
   REBAY_CHECK(o.threads >= 0, "euler option threads = " << o.threads << " must be >= 0");
 }
 

@@ -73,7 +73,7 @@ struct EulerOptions {
   double cfl_start = 5.0;        // first pseudo-time CFL (explicit: the constant CFL)
   double cfl_max = 1000.0;       // implicit: ramp ceiling
   double cfl_ramp = 1.5;         // implicit: factor per iteration while the iteration is healthy
-  double cfl_min = 0.5;          // implicit: floor when the CFL is cut back
+  double cfl_min = 0.5;          // implicit: floor when the CFL is cut back (at most cfl_start)
   int rk_stages = 4;             // explicit_rk: 1..5 stages (Jameson coefficients)
   int max_iterations = 2000;     // steady: pseudo-time iterations; unsteady: time steps
   double tolerance_orders = 6.0; // steady: stop when the density residual fell this many orders
@@ -91,6 +91,12 @@ struct EulerOptions {
   // Robustness: the solve stops with rebay::Error when the density residual exceeds its first
   // value by this many orders, or on NaN, or a non-positive density or pressure.
   double divergence_orders = 5.0;
+
+  // Far field of a lifting body: correct the far-field state by the point vortex of the current
+  // lift (at moment_centre), lagged by one iteration; subsonic free streams only. It removes most of
+  // the lift's dependence on the far-field distance. Leave off when walls reach the far field
+  // (channels), where the wall "lift" is not a circulation.
+  bool far_field_vortex = false;
 
   // Forces: coefficients over the slip_wall markers, reference length and moment centre.
   double ref_length = 1.0;

@@ -118,6 +118,8 @@ AeroCoefficients EulerSolver::coefficients() const {
 std::vector<State> EulerSolver::residual(int order) {
   require_initialised();
   std::vector<State> r;
+  if (options_.far_field_vortex)
+    op_.set_far_field_circulation(0.5 * options_.mach * options_.ref_length * coefficients().cl);
   op_.evaluate(w_, order == 0 ? options_.order : order, r, executor_);
   return r;
 }
@@ -159,6 +161,9 @@ void EulerSolver::commit(const std::vector<State>& u_new, int iteration, const s
 IterationRecord EulerSolver::start_record() {
   IterationRecord rec;
   rec.iteration = iteration_ + 1;
+  const AeroCoefficients c = coefficients();
+  if (options_.far_field_vortex)
+    op_.set_far_field_circulation(0.5 * options_.mach * options_.ref_length * c.cl);
   op_.evaluate(w_, options_.order, r_, executor_);
   check_residual(r_, rec.iteration);
   const auto n = static_cast<double>(dual_.num_vertices);
@@ -171,7 +176,6 @@ IterationRecord EulerSolver::start_record() {
   rec.max_residual_point = 0;
   for (Index v = 1; v < dual_.num_vertices; ++v)
     if (std::fabs(r_[v][0]) > std::fabs(r_[rec.max_residual_point][0])) rec.max_residual_point = v;
-  const AeroCoefficients c = coefficients();
   rec.cl = c.cl;
   rec.cd = c.cd;
   rec.cm = c.cm;
@@ -223,6 +227,7 @@ IterationRecord EulerSolver::iterate() {
 void EulerSolver::implicit_step(IterationRecord& rec) {
   const Index nv = dual_.num_vertices;
   const double g = options_.gamma;
+  const double cfl_min = std::min(options_.cfl_min, options_.cfl_start);
   op_.spectral_radii(w_, lambda_, executor_);
   std::vector<State> rhs(nv);
   for (Index v = 0; v < nv; ++v) rhs[v] = -r_[v];
@@ -233,9 +238,9 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
     implicit_.assemble(dual_, op_, u_, w_, diag_, executor_);
     lin = implicit_.solve(rhs, du_, options_);
     if (lin.finite) break;
-    if (attempt >= 4 || cfl_ <= options_.cfl_min)
+    if (attempt >= 4 || cfl_ <= cfl_min)
       fail_at(rec.iteration, kNone, "the linear solver failed (no finite solution) at CFL " + std::to_string(cfl_));
-    cfl_ = std::max(options_.cfl_min, 0.1 * cfl_);
+    cfl_ = std::max(cfl_min, 0.1 * cfl_);
   }
   rec.cfl = cfl_;
   rec.linear_iterations = lin.iterations;
@@ -271,7 +276,7 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
   w_.swap(w_new_);
 
   if (alpha_min < 0.1)
-    cfl_ = std::max(options_.cfl_min, 0.5 * cfl_);
+    cfl_ = std::max(cfl_min, 0.5 * cfl_);
   else if (rec.relaxed_points == 0)
     cfl_ = std::min(options_.cfl_max, cfl_ * options_.cfl_ramp);
 }

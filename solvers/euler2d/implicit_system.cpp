@@ -103,7 +103,7 @@ void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, cons
       }
       for (Index k = d.vert2bface_offset[v]; k < d.vert2bface_offset[v + 1]; ++k) {
         const Index f = d.vert2bface[k];
-        sum += boundary_flux_jacobian(op.bface_kind()[f], u[v], w[v], op.free_stream(), d.bface_normal[f],
+        sum += boundary_flux_jacobian(op.bface_kind()[f], u[v], w[v], op.outside_state(f), d.bface_normal[f],
                                       fp.gamma);
       }
       m.blocks[p.diag[v]] = sum;

@@ -16,7 +16,22 @@ SpatialOperator::SpatialOperator(const DualMesh* dual, const std::vector<Vec2>& 
       limiter_k_(options.limiter_k),
       bface_kind_(std::move(bface_kind)),
       w_inf_(w_inf),
-      lsq_(*dual, points) {}
+      mach_(options.mach),
+      alpha_deg_(options.alpha_deg),
+      vortex_centre_(options.moment_centre),
+      lsq_(*dual, points) {
+  bface_point_.resize(dual->num_bfaces());
+  for (Index f = 0; f < dual->num_bfaces(); ++f) bface_point_[f] = points[dual->bface2vert[f]];
+  w_out_.assign(dual->num_bfaces(), w_inf_);
+}
+
+void SpatialOperator::set_far_field_circulation(double circulation) {
+  for (Index f = 0; f < dual_->num_bfaces(); ++f)
+    w_out_[f] = circulation != 0.0 && bface_kind_[f] == BcKind::far_field
+                    ? vortex_far_field_state(bface_point_[f], vortex_centre_, circulation, params_.gamma, mach_,
+                                             alpha_deg_)
+                    : w_inf_;
+}
 
 void SpatialOperator::evaluate(const std::vector<State>& w, int order, std::vector<State>& r,
                                const Executor& ex) {
@@ -54,7 +69,7 @@ void SpatialOperator::evaluate(const std::vector<State>& w, int order, std::vect
 
   bface_flux_.resize(nb);
   for (Index f = 0; f < nb; ++f)
-    bface_flux_[f] = boundary_flux(bface_kind_[f], w[d.bface2vert[f]], w_inf_, d.bface_normal[f], params_.gamma);
+    bface_flux_[f] = boundary_flux(bface_kind_[f], w[d.bface2vert[f]], w_out_[f], d.bface_normal[f], params_.gamma);
 
   r.resize(nv);
   ex.for_chunks(nv, [&](Index begin, Index end) {

@@ -39,6 +39,10 @@ class SpatialOperator {
 
   const std::vector<BcKind>& bface_kind() const { return bface_kind_; }
   const State& free_stream() const { return w_inf_; }
+  // The outside state of boundary face f (free stream, or vortex-corrected on far-field faces).
+  const State& outside_state(Index f) const { return w_out_[f]; }
+  // Far-field point-vortex correction with this circulation (0: plain free stream).
+  void set_far_field_circulation(double circulation);
   const FluxParams& flux_params() const { return params_; }
   FluxScheme scheme() const { return scheme_; }
 
@@ -50,6 +54,10 @@ class SpatialOperator {
   double limiter_k_ = 0.05;
   std::vector<BcKind> bface_kind_;
   State w_inf_ = State::Zero();
+  double mach_ = 0.0, alpha_deg_ = 0.0;
+  Vec2 vortex_centre_ = Vec2::Zero();
+  std::vector<Vec2> bface_point_;
+  std::vector<State> w_out_;
   LeastSquaresGradient lsq_;
 
   std::vector<Gradient> grad_;

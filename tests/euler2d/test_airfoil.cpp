@@ -40,6 +40,7 @@ TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
   o.mach = 0.8;
   o.alpha_deg = 1.25;
   o.max_iterations = 300;
+  o.far_field_vortex = true;
   EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
   solver.setup(mesh);
   solver.initialise_free_stream();

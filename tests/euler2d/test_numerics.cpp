@@ -82,6 +82,23 @@ TEST(EulerDualMesh, RejectsAClockwiseTriangleNamingIt) {
   }
 }
 
+TEST(EulerBoundary, VortexFarFieldKeepsEnthalpyAndEntropyAndDecays) {
+  const double g = 1.4, mach = 0.8, alpha = 1.25;
+  const State w_inf = free_stream_primitive(g, mach, alpha);
+  const Vec2 centre(0.25, 0.0);
+  EXPECT_LE((vortex_far_field_state(Vec2(30.0, 7.0), centre, 0.0, g, mach, alpha) - w_inf).norm(), 1e-15);
+  auto enthalpy = [g](const State& w) { return g / (g - 1.0) * w[3] / w[0] + 0.5 * (w[1] * w[1] + w[2] * w[2]); };
+  for (double r : {10.0, 20.0, 40.0}) {
+    const State w = vortex_far_field_state(centre + Vec2(0.0, r), centre, 0.15, g, mach, alpha);
+    EXPECT_NEAR(enthalpy(w), enthalpy(w_inf), 1e-14);
+    EXPECT_NEAR(w[3] / std::pow(w[0], g), w_inf[3] / std::pow(w_inf[0], g), 1e-14);
+    // Above the vortex (positive lift: clockwise circulation) the flow is faster, as 1/r.
+    EXPECT_GT(w[1], w_inf[1]);
+    const State w2 = vortex_far_field_state(centre + Vec2(0.0, 2.0 * r), centre, 0.15, g, mach, alpha);
+    EXPECT_NEAR((w2[1] - w_inf[1]) / (w[1] - w_inf[1]), 0.5, 1e-3);
+  }
+}
+
 // Free stream on a random irregular mesh, every boundary a characteristic far field: the residual
 // (second order, limited) is at round-off level.
 TEST(EulerResidual, PreservesTheFreeStreamOnAnIrregularMesh) {
@@ -91,6 +108,7 @@ TEST(EulerResidual, PreservesTheFreeStreamOnAnIrregularMesh) {
     o.mach = 0.7;
     o.alpha_deg = 17.0;
     o.flux = s;
+    o.far_field_vortex = true;  // no wall, no lift: still the free stream
     EulerSolver solver(o, {{"bottom", BcKind::far_field},
                            {"right", BcKind::far_field},
                            {"top", BcKind::far_field},

@@ -1,0 +1,97 @@
+// Euler solver speed on the NACA 0012 transonic case (Mach 0.8, 1.25 degrees) on generated O-grids
+// of about 2e4 and 1e5 points: seconds per iteration, iterations and seconds to a 1e-6 drop of the
+// density residual, edge-flux evaluations per second, and the aerodynamic figures.
+//   build/bench/bench_euler [threads] [sizes: small|large|both]
+// Wall and process CPU times are both printed: on a shared machine the wall time includes waiting.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "euler2d/euler_solver.hpp"
+#include "test_meshes.hpp"
+
+using namespace rebay;
+using namespace rebay::euler2d;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// x/c of the upper-surface shock: Cp crosses Cp* from below, aft of x/c = 0.2.
+double upper_shock(const Mesh2& mesh, const FlowFields& f, double cp_star) {
+  std::vector<std::pair<double, double>> side;
+  for (Index e = 0; e < mesh.num_boundary_edges(); ++e) {
+    if (mesh.marker_names[mesh.bedge2marker[e]] != "airfoil") continue;
+    const Index v = mesh.bedge2vert[2 * e];
+    if (mesh.points[v].y() > 0.0) side.emplace_back(mesh.points[v].x(), f.pressure_coefficient[v]);
+  }
+  std::sort(side.begin(), side.end());
+  double x = -1.0;
+  for (std::size_t k = 1; k < side.size(); ++k)
+    if (side[k - 1].first > 0.2 && side[k - 1].second < cp_star && side[k].second >= cp_star)
+      x = side[k - 1].first + (cp_star - side[k - 1].second) / (side[k].second - side[k - 1].second) *
+                                  (side[k].first - side[k - 1].first);
+  return x;
+}
+
+void run(int n_around, int n_normal, int threads) {
+  const Mesh2 mesh = testing::naca0012_ogrid(n_around, n_normal, 40.0);
+  EulerOptions o;
+  o.mach = 0.8;
+  o.alpha_deg = 1.25;
+  o.threads = threads;
+  o.max_iterations = 1000;
+  o.tolerance_orders = 6.0;
+  o.far_field_vortex = true;
+  EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
+  const double t_setup = now();
+  solver.setup(mesh);
+  solver.initialise_free_stream();
+  const double setup_s = now() - t_setup;
+
+  const double t0 = now(), c0 = cpu();
+  const SolveReport r = solver.solve();
+  const double wall = now() - t0, cpu_s = cpu() - c0;
+
+  // Edge-flux rate: second-order residual evaluations of the converged state.
+  const int reps = 20;
+  const double t1 = now();
+  for (int k = 0; k < reps; ++k) solver.residual();
+  const double residual_s = (now() - t1) / reps;
+  const double edges = solver.dual().num_edges();
+
+  const AeroCoefficients c = solver.coefficients();
+  const double g = o.gamma, m2 = o.mach * o.mach;
+  const double cp_star = 2.0 / (g * m2) * (std::pow((2.0 + (g - 1.0) * m2) / (g + 1.0), g / (g - 1.0)) - 1.0);
+  const double x_shock = upper_shock(mesh, solver.fields(), cp_star);
+  std::printf("%8d %8d %7d | %9.4f %9.4f | %6d %5.2f %8.2f %8.2f | %9.3g | %7.4f %8.5f %7.4f %6.3f | %s\n",
+              mesh.num_points(), solver.dual().num_edges(), solver.options().threads == 0 ? 0 : threads,
+              wall / r.iterations, cpu_s / r.iterations, r.iterations, r.orders, wall, cpu_s, edges / residual_s,
+              c.cl, c.cd, c.cm, x_shock, r.stop_reason.c_str());
+  std::fflush(stdout);
+  (void)setup_s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int threads = argc > 1 ? std::atoi(argv[1]) : 0;
+  const std::string sizes = argc > 2 ? argv[2] : "both";
+  std::printf("NACA 0012, Mach 0.8, alpha 1.25 deg, O-grid to 40 chords with the far-field vortex; implicit Roe, MUSCL + "
+              "Venkatakrishnan-Wang; threads %d (0 = all)\n", threads);
+  std::printf("%8s %8s %7s | %9s %9s | %6s %5s %8s %8s | %9s | %7s %8s %7s %6s |\n", "points", "edges",
+              "threads", "s/it wall", "s/it cpu", "iters", "drop", "s wall", "s cpu", "edge F/s", "CL", "CD",
+              "CM", "x_shk");
+  if (sizes != "large") run(256, 80, threads);
+  if (sizes != "small") run(512, 196, threads);
+  return 0;
+}
