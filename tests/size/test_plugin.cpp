@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "mesh/domain.hpp"
+#include "pipeline/mesh_case.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "size/registry.hpp"
 #include "size/register_size_fields.hpp"
@@ -86,6 +88,15 @@ TEST(Plugin, ExampleBuiltOutOfTreeAgainstTheInstalledPackage) {
     EXPECT_NEAR(field->size(x), 0.1 + (0.01 - 0.1) * std::exp(-s * s), 1e-15) << x.transpose();
   }
   EXPECT_EQ(field->name(), "ring_refinement");
+
+  // And a domain meshed with it through the meshing pipeline (the case file's [size] table).
+  Domain domain;
+  domain.loops.push_back(make_rectangle("box", Vec2(-1, -1), Vec2(1, 1), {"farfield"}));
+  ParamTable mesh_size("size");
+  mesh_size.set("type", "plugin").set("file", "libcustom_estimator.so").set("params", params);
+  const MeshedDomain meshed = mesh_domain(domain, mesh_size, build, MesherOptions{}, 5e7);
+  EXPECT_GT(meshed.mesh2.num_triangles(), 1000);
+  EXPECT_GT(meshed.quality.edge_ratio_within, 0.8);
 
   // Loaded into a registry: listed by `rebay fields` with its origin.
   const std::vector<std::string> names = load_size_field_plugin(registry, library);
