@@ -12,7 +12,7 @@
 // Quality for all three: rebay::measure_quality on the resulting Mesh2 with the tool's own h.
 //
 // h is chosen per tool and target so that every tool gets about the same number of triangles: two
-// calibration runs per tool (about 1e4 and 4e4 triangles) fit N(h) = a / h^2 + b / h, which is
+// calibration runs per tool (about 1e4 and 1e5 triangles) fit N(h) = a / h^2 + b / h, which is
 // solved for the target. Each measurement is repeated (default 3 times) and the best time is kept.
 //
 // Columns: wall s / cpu s (best of the repeats; CPU time is printed because the benchmark machine
@@ -254,7 +254,7 @@ struct Tool {
 double equilateral_h(double n) { return std::sqrt(M_PI * kA * kB / (std::sqrt(3.0) / 4.0 * n)); }
 
 void calibrate(Tool& tool) {
-  const double h1 = equilateral_h(1e4), h2 = equilateral_h(4e4);
+  const double h1 = equilateral_h(1e4), h2 = equilateral_h(1e5);
   const double n1 = static_cast<double>(tool.run(h1, false).triangles);
   const double n2 = static_cast<double>(tool.run(h2, false).triangles);
   // n = a u^2 + b u with u = 1/h: two equations, two unknowns.
