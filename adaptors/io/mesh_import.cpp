@@ -78,13 +78,17 @@ void check_and_orient(Mesh2& mesh, const std::filesystem::path& file) {
     if (s < 0) std::swap(v[1], v[2]);
   }
 
-  // Directed edges of the triangles: key -> +1 if some triangle has a->b with a < b, etc.
+  // Directed triangle edges between boundary points: key -> bit 1 if some triangle runs a->b with
+  // a < b, bit 2 if one runs b->a. (Only edges with both ends on the boundary can be boundary edges.)
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (Index v : mesh.bedge2vert) on_boundary[static_cast<std::size_t>(v)] = 1;
   std::unordered_map<std::uint64_t, int> edge_dir;
-  edge_dir.reserve(mesh.tri2vert.size());
-  for (Index t = 0; t < mesh.num_triangles(); ++t) {
+  edge_dir.reserve(2 * mesh.bedge2vert.size());
+  for (Index t = 0; t < mesh.num_triangles() && !mesh.bedge2vert.empty(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const Index a = mesh.tri2vert[3 * t + k];
       const Index b = mesh.tri2vert[3 * t + (k + 1) % 3];
+      if (!on_boundary[static_cast<std::size_t>(a)] || !on_boundary[static_cast<std::size_t>(b)]) continue;
       edge_dir[edge_key(a, b)] |= (a < b) ? 1 : 2;
     }
   }
@@ -125,11 +129,16 @@ void check_and_orient(Mesh3& mesh, const std::filesystem::path& file) {
     std::array<Index, 3> v;
     int count;
   };
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (Index v : mesh.bface2vert) on_boundary[static_cast<std::size_t>(v)] = 1;
   std::unordered_map<FaceKey, Outward, FaceKeyHash> faces;
-  faces.reserve(mesh.tet2vert.size());
-  for (Index t = 0; t < mesh.num_tets(); ++t) {
+  faces.reserve(2 * mesh.bface2vert.size());
+  for (Index t = 0; t < mesh.num_tets() && !mesh.bface2vert.empty(); ++t) {
     const Index* v = &mesh.tet2vert[4 * t];
     for (const auto& f : kTetFaces) {
+      if (!on_boundary[static_cast<std::size_t>(v[f[0]])] || !on_boundary[static_cast<std::size_t>(v[f[1]])] ||
+          !on_boundary[static_cast<std::size_t>(v[f[2]])])
+        continue;
       auto [it, fresh] = faces.try_emplace(face_key(v[f[0]], v[f[1]], v[f[2]]),
                                            Outward{{v[f[0]], v[f[1]], v[f[2]]}, 0});
       ++it->second.count;

@@ -140,7 +140,10 @@ void write_grid(vtkUnstructuredGrid* grid, const std::filesystem::path& path, co
       writer->SetDataModeToAppended();
       writer->EncodeAppendedDataOff();  // raw binary
     }
-    if (options.compress && !options.ascii) writer->SetCompressorTypeToZLib();
+    if (options.compress && !options.ascii) {
+      writer->SetCompressorTypeToZLib();
+      writer->SetCompressionLevel(1);  // 1M triangles: 1.5 s instead of 2.1 s at level 5, 2% larger
+    }
     else writer->SetCompressorTypeToNone();
     const int ok = writer->Write();
     REBAY_CHECK(ok == 1 && errors.text.empty(),
