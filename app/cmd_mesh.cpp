@@ -6,6 +6,7 @@
 #include "config/case_config.hpp"
 #include "core/error.hpp"
 #include "io/poly_reader.hpp"
+#include "mesh_case_3d.hpp"
 #include "pipeline/mesh_case.hpp"
 #include "terminal.hpp"
 #include "size/cell_estimate.hpp"
@@ -38,7 +39,7 @@ int run_mesh(const MeshArgs& args) {
     out_dir = args.output.empty() ? base_dir / "output" : std::filesystem::path(args.output);
   } else {
     CaseConfig config = load_case(input);
-    REBAY_CHECK(config.dimension == 2, config.file.string() << ": dimension 3 cases are not meshed yet");
+    if (config.dimension == 3) return mesh_case_3d(config, {args.output, args.size, args.max_cells, args.formats});
     domain = std::move(config.domain);
     size_table = config.size;
     if (args.size > 0) size_table = ParamTable("size").set("type", "uniform").set("h", args.size);

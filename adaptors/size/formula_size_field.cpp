@@ -12,12 +12,13 @@ namespace {
 
 // One thread's parser; x and y live next to it so the parser's variable pointers stay valid.
 struct FormulaEvaluator {
-  double x = 0.0, y = 0.0;
+  double x = 0.0, y = 0.0, z = 0.0;
   mu::Parser parser;
 
   explicit FormulaEvaluator(const std::string& expression) {
     parser.DefineVar("x", &x);
     parser.DefineVar("y", &y);
+    parser.DefineVar("z", &z);
     parser.SetExpr(expression);
   }
 };
@@ -41,11 +42,14 @@ FormulaSizeField::FormulaSizeField(std::string expression)
   compile(expression_);  // reports a syntax error now, not at the first query
 }
 
-double FormulaSizeField::size(const Vec2& x) const {
+double FormulaSizeField::size(const Vec2& x) const { return size3(Vec3(x.x(), x.y(), 0.0)); }
+
+double FormulaSizeField::size3(const Vec3& x) const {
   FormulaEvaluator& e =
       PerThreadCache<FormulaEvaluator>::get(cache_id_, [&] { return compile(expression_); });
   e.x = x.x();
   e.y = x.y();
+  e.z = x.z();
   try {
     return e.parser.Eval();
   } catch (const mu::Parser::exception_type& error) {

@@ -30,6 +30,7 @@ class FormulaSizeField final : public SizeField {
   explicit FormulaSizeField(std::string expression);
 
   double size(const Vec2& x) const override;
+  double size3(const Vec3& x) const override;  // with z defined (z = 0 in size())
   std::string name() const override { return "formula"; }
   const std::string& expression() const { return expression_; }
 

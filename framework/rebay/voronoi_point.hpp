@@ -20,6 +20,30 @@
 
 namespace rebay {
 
+// The placement along e, free of the dimension (the tetrahedral mesher uses it with P, Q replaced
+// by a face, p by the face's circumradius and M by its circumcentre: tet/mesher3.cpp).
+struct VoronoiStep {
+  double d;                // X = M + d e, unless at_voronoi_vertex
+  bool at_voronoi_vertex;  // X = C_A
+};
+
+// p = |PQ| / 2, q = (C_A - M) . e (signed: > 0 when C_A is on the active side), rho_active the
+// active triangle's circumradius, rho_m the prescribed circumradius at M.
+inline VoronoiStep voronoi_segment_step(double p, double q, double rho_active, double rho_m) {
+  if (q <= 0) {
+    // The Voronoi segment does not reach the active side.
+    const double limit = 0.5 * (q + rho_active);
+    const double rho_hat = std::max(rho_m, p);
+    const double d = rho_hat + std::sqrt(std::max(rho_hat * rho_hat - p * p, 0.0));
+    return {std::min(d, limit), false};
+  }
+  if (q < p) return {q, true};
+  const double rho_hat = std::min(std::max(rho_m, p), (p * p + q * q) / (2.0 * q));
+  const double d = rho_hat + std::sqrt(std::max(rho_hat * rho_hat - p * p, 0.0));
+  if (d >= q) return {q, true};
+  return {d, false};
+}
+
 struct VoronoiPoint {
   Vec2 x;
   bool at_voronoi_vertex;  // the fallback to C_A was taken
@@ -30,19 +54,10 @@ inline VoronoiPoint voronoi_segment_point(const Vec2& p_pt, const Vec2& q_pt, co
                                           double rho_active, const Vec2& inward, double rho_m) {
   const Vec2 m = 0.5 * (p_pt + q_pt);
   const double p = 0.5 * (q_pt - p_pt).norm();
-  const double q = (centre - m).dot(inward);  // signed: > 0 when C_A is on the active side
-  if (q <= 0) {
-    // The Voronoi segment does not reach the active side.
-    const double limit = 0.5 * (q + rho_active);
-    const double rho_hat = std::max(rho_m, p);
-    const double d = rho_hat + std::sqrt(std::max(rho_hat * rho_hat - p * p, 0.0));
-    return {m + std::min(d, limit) * inward, false};
-  }
-  if (q < p) return {centre, true};
-  const double rho_hat = std::min(std::max(rho_m, p), (p * p + q * q) / (2.0 * q));
-  const double d = rho_hat + std::sqrt(std::max(rho_hat * rho_hat - p * p, 0.0));
-  if (d >= q) return {centre, true};
-  return {m + d * inward, false};
+  const double q = (centre - m).dot(inward);
+  const VoronoiStep step = voronoi_segment_step(p, q, rho_active, rho_m);
+  if (step.at_voronoi_vertex) return {centre, true};
+  return {m + step.d * inward, false};
 }
 
 }  // namespace rebay

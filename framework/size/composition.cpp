@@ -18,6 +18,12 @@ double MinSizeField::size(const Vec2& x) const {
   return h;
 }
 
+double MinSizeField::size3(const Vec3& x) const {
+  double h = parts_[0]->size3(x);
+  for (std::size_t i = 1; i < parts_.size(); ++i) h = std::min(h, parts_[i]->size3(x));
+  return h;
+}
+
 void MinSizeField::size_batch(std::span<const Vec2> xs, std::span<double> out) const {
   parts_[0]->size_batch(xs, out);
   std::vector<double> scratch(xs.size());

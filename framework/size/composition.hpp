@@ -2,6 +2,7 @@
 // (Gradation, the fourth operation, is in size/gradation.hpp.)
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "size/size_field.hpp"
@@ -13,6 +14,7 @@ class MinSizeField final : public SizeField {
  public:
   explicit MinSizeField(std::vector<SizeFieldPtr> parts);
   double size(const Vec2& x) const override;
+  double size3(const Vec3& x) const override;
   void size_batch(std::span<const Vec2> xs, std::span<double> out) const override;
   std::string name() const override { return "min"; }
   double lipschitz_bound() const override;
@@ -27,6 +29,7 @@ class ClampedSizeField final : public SizeField {
  public:
   ClampedSizeField(SizeFieldPtr base, double hmin, double hmax);
   double size(const Vec2& x) const override;
+  double size3(const Vec3& x) const override { return std::min(hmax_, std::max(hmin_, base_->size3(x))); }
   void size_batch(std::span<const Vec2> xs, std::span<double> out) const override;
   std::string name() const override { return base_->name(); }
   double lipschitz_bound() const override { return base_->lipschitz_bound(); }
@@ -41,6 +44,7 @@ class ScaledSizeField final : public SizeField {
  public:
   ScaledSizeField(SizeFieldPtr base, double factor);
   double size(const Vec2& x) const override { return factor_ * base_->size(x); }
+  double size3(const Vec3& x) const override { return factor_ * base_->size3(x); }
   void size_batch(std::span<const Vec2> xs, std::span<double> out) const override;
   std::string name() const override { return base_->name(); }
   double lipschitz_bound() const override { return factor_ * base_->lipschitz_bound(); }

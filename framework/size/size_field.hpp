@@ -31,6 +31,10 @@ class SizeField {
   }
   // The provider's registered name ("uniform", "background_mesh", ...).
   virtual std::string name() const = 0;
+  // Target edge length at a point of space, for the tetrahedral mesher (tet/). The default is the
+  // planar field at (x, y), i.e. constant along z; providers that know z override it (uniform,
+  // formula).
+  virtual double size3(const Vec3& x) const { return size(Vec2(x.x(), x.y())); }
   // An upper bound of |h(x) - h(y)| / |x - y| over the plane, or infinity when unknown. Gradation
   // (size/gradation.hpp) is skipped for a field whose bound is already within the requested g.
   virtual double lipschitz_bound() const { return std::numeric_limits<double>::infinity(); }
@@ -43,6 +47,7 @@ class UniformSizeField final : public SizeField {
  public:
   explicit UniformSizeField(double h) : h_(h) {}
   double size(const Vec2&) const override { return h_; }
+  double size3(const Vec3&) const override { return h_; }
   std::string name() const override { return "uniform"; }
   double lipschitz_bound() const override { return 0.0; }
   double h() const { return h_; }

@@ -15,9 +15,12 @@ namespace rebay {
 // For p in the plane of a, b, c (orient3d(a, b, c, p) == 0, a, b, c not collinear): +1 if p lies
 // strictly inside the circumcircle of abc, 0 on it, -1 outside. Exact: the sphere through a, b, c
 // and any point q off their plane cuts the plane exactly in that circle, so the sign is insphere's
-// for q = a + (b - a) x (c - a) (rounded; only needs to be off the plane, which orient3d checks).
+// for q = a + |b - a| n, n the rounded unit normal (q only needs to be off the plane, which orient3d
+// checks; at a distance like the triangle's size the floating-point filter decides most cases).
 inline int coplanar_incircle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
   Vec3 n = (b - a).cross(c - a);
+  const double length = n.norm();
+  if (length > 0 && std::isfinite(length)) n *= (b - a).norm() / length;
   for (int attempt = 0; attempt < 3; ++attempt) {
     const Vec3 q = a + n;
     const int o = orient3d(a, b, c, q);
