@@ -6,6 +6,8 @@
 //                                            formula >= 1e6/s (one core)
 //   build/bench/bench_size_fields --threads  also with 2 threads sharing each field (wall clock)
 // One-thread rates use the thread's CPU time, so a busy machine does not count against them.
+// Last, the time to mesh a domain with a background-mesh field against the uniform field of the
+// same size (same cell count; target: at most 1.3 times).
 #include <time.h>
 
 #include <chrono>
@@ -19,6 +21,8 @@
 #include <vector>
 
 #include "delaunay/spatial_sort.hpp"
+#include "mesh/domain.hpp"
+#include "rebay/mesher.hpp"
 #include "openvdb/vdb_size_field.hpp"
 #include "openvdb/vdb_size_writer.hpp"
 #include "size/background_mesh.hpp"
@@ -159,6 +163,51 @@ int main(int argc, char** argv) {
     else
       std::printf("\n");
   }
+  // Meshing with a background mesh (1e4 back-points, all h = 0.004) against uniform h = 0.004.
+  rebay::Domain domain;
+  domain.loops.push_back(rebay::make_rectangle("box", Vec2(0, 0), Vec2(1, 1), {"farfield"}));
+  domain.loops.push_back(rebay::make_circle("wall", Vec2(0.5, 0.5), 0.1));
+  std::vector<Vec2> flat_points;
+  for (int i = 0; i < 10'000; ++i) flat_points.emplace_back(u(rng) * 1.1 - 0.05, u(rng) * 1.1 - 0.05);
+  const rebay::BackgroundMeshSizeField flat(flat_points, std::vector<double>(flat_points.size(), 0.004));
+  const rebay::UniformSizeField same(0.004);
+  double times[2] = {1e300, 1e300};
+  long cells[2] = {0, 0};
+  for (int pass = 0; pass < 5; ++pass)
+    for (int k = 0; k < 2; ++k) {
+      const double t = thread_cpu_seconds();
+      const rebay::PlanarMesh mesh =
+          rebay::generate_mesh(domain, k == 0 ? static_cast<const rebay::SizeField&>(same) : flat, {});
+      times[k] = std::min(times[k], thread_cpu_seconds() - t);
+      cells[k] = rebay::to_mesh2(mesh).num_triangles();
+    }
+  {
+    // The mesher's own query order, recorded and replayed against the background mesh alone.
+    struct Recording final : rebay::SizeField {
+      const rebay::SizeField& f;
+      mutable std::vector<Vec2> xs;
+      explicit Recording(const rebay::SizeField& field) : f(field) {}
+      double size(const Vec2& x) const override { xs.push_back(x); return f.size(x); }
+      std::string name() const override { return "recording"; }
+    } recording(flat);
+    rebay::generate_mesh(domain, recording, {});
+    double jump = 0.0, replay_sum = 0.0;
+    for (std::size_t i = 1; i < recording.xs.size(); ++i)
+      jump += (recording.xs[i] - recording.xs[i - 1]).norm();
+    const double t = thread_cpu_seconds();
+    for (const Vec2& x : recording.xs) replay_sum += flat.size(x);
+    const double replay = thread_cpu_seconds() - t;
+    sink += replay_sum;
+    std::printf("\nthe mesher asks for h %zu times (mean distance between consecutive queries %.3g, "
+                "i.e. %.1f h); replayed on the background mesh alone: %.3g queries/s\n",
+                recording.xs.size(), jump / static_cast<double>(recording.xs.size()),
+                jump / static_cast<double>(recording.xs.size()) / 0.004,
+                static_cast<double>(recording.xs.size()) / replay);
+  }
+  std::printf("meshing (CPU s, best of 5): uniform %.3f s (%ld triangles), background mesh %.3f s (%ld "
+              "triangles): ratio %.3f (target <= 1.3: %s)\n",
+              times[0], cells[0], times[1], cells[1], times[1] / times[0],
+              times[1] <= 1.3 * times[0] ? "met" : "MISSED");
   std::printf("\n(checksum %.6g)\n", sink);
   return 0;
 }

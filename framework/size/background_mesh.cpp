@@ -52,6 +52,7 @@ BackgroundMeshSizeField::BackgroundMeshSizeField(std::vector<Vec2> points, std::
   for (const Vec2& p : tri_.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   origin_ = 0.5 * (lo + hi);
 
+  walk_.assign(static_cast<std::size_t>(tri_.num_triangles()), WalkTriangle{});
   coef_.assign(3 * static_cast<std::size_t>(tri_.num_triangles()), 0.0);
   Index first_real = kNone;
   for (Index t = 0; t < tri_.num_triangles(); ++t) {
@@ -64,6 +65,13 @@ BackgroundMeshSizeField::BackgroundMeshSizeField(std::vector<Vec2> points, std::
     const double dh1 = h_[v1] - h_[v0], dh2 = h_[v2] - h_[v0];
     const double gx = (dh1 * d2.y() - dh2 * d1.y()) / det;
     const double gy = (dh2 * d1.x() - dh1 * d2.x()) / det;
+    WalkTriangle& w = walk_[static_cast<std::size_t>(t)];
+    for (int k = 0; k < 3; ++k) {
+      const Vec2& p = tri_.points[tri_.vertex(t, k)];
+      w.px[k] = p.x(), w.py[k] = p.y();
+      w.neighbour[k] = tri_.neighbour(t, k);
+      if (tri_.is_ghost(w.neighbour[k])) w.ghost_mask |= 1u << k;
+    }
     double* c = &coef_[3 * static_cast<std::size_t>(t)];
     c[0] = h_[v0] - gx * q0.x() - gy * q0.y();
     c[1] = gx;
@@ -71,38 +79,77 @@ BackgroundMeshSizeField::BackgroundMeshSizeField(std::vector<Vec2> points, std::
     max_gradient_ = std::max(max_gradient_, std::hypot(gx, gy));
   }
   REBAY_CHECK(first_real != kNone, "background mesh: the triangulation has no triangle");
-  hint_.store(first_real, std::memory_order_relaxed);
+
+  // The seed grid over the back-points' box, about two triangles per cell, seeds located by walks
+  // in boustrophedon order (each from the previous seed: short walks).
+  const Vec2 extent = (hi - lo).cwiseMax(Vec2::Constant(1e-300));
+  const double cells = std::max(1.0, 2.0 * static_cast<double>(tri_.num_real_triangles()));
+  double cell = std::sqrt(extent.x() * extent.y() / cells);
+  cell = std::max({cell, extent.x() / 4096.0, extent.y() / 4096.0});
+  nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell)));
+  inv_cell_ = 1.0 / cell;
+  grid_lo_ = lo;
+  cell2seed_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), first_real);
+  Index t = first_real;
+  for (int j = 0; j < ny_; ++j) {
+    for (int k = 0; k < nx_; ++k) {
+      const int i = (j % 2 == 0) ? k : nx_ - 1 - k;
+      const Vec2 centre = lo + cell * Vec2(i + 0.5, j + 0.5);
+      walk(centre, t, t);
+      cell2seed_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i)] = t;
+    }
+  }
+  hint_.store(pack(0, cell2seed_[0]), std::memory_order_relaxed);
 }
 
-double BackgroundMeshSizeField::evaluate(const Vec2& x, Index& hint) const {
-  const Vec2* P = tri_.points.data();
-  const Index* T2V = tri_.tri2vert.data();
-  const Index* T2T = tri_.tri2tri.data();
-  Index t = hint;
+Index BackgroundMeshSizeField::cell_of(const Vec2& x) const {
+  // Clamped in floating point first, so that far-away (or NaN) points stay in range.
+  auto clamp = [](double f, int n) {
+    return f > 0.0 ? static_cast<int>(f < static_cast<double>(n - 1) ? f : static_cast<double>(n - 1)) : 0;
+  };
+  return clamp((x.y() - grid_lo_.y()) * inv_cell_, ny_) * nx_ + clamp((x.x() - grid_lo_.x()) * inv_cell_, nx_);
+}
+
+double BackgroundMeshSizeField::evaluate(const Vec2& x, std::uint64_t& hint) const {
+  const Index cell = cell_of(x);
+  const Index start = static_cast<Index>(hint >> 32) == cell
+                          ? static_cast<Index>(hint & 0xffffffffu)
+                          : cell2seed_[static_cast<std::size_t>(cell)];
+  Index found;
+  const double h = walk(x, start, found);
+  hint = pack(cell, found);
+  return h;
+}
+
+double BackgroundMeshSizeField::walk(const Vec2& x, Index start, Index& found) const {
+  const WalkTriangle* W = walk_.data();
+  Index t = start;
   Index came_from = kNone;
   // The visibility walk terminates on a Delaunay triangulation; the bound is only a safeguard.
   for (Index step = 0, limit = tri_.num_triangles() + 8; step < limit; ++step) {
-    const Index* v = T2V + 3 * t;
-    Index next = kNone;
+    const WalkTriangle& w = W[t];
+    int exit = -1;
     for (int k = 0; k < 3; ++k) {
-      const Index n = T2T[3 * t + k];
-      if (n == came_from) continue;
-      if (orient2d(P[v[next3(k)]], P[v[prev3(k)]], x) < 0) {
-        next = n;
+      if (w.neighbour[k] == came_from) continue;
+      const int a = next3(k), b = prev3(k);
+      const double pa[2] = {w.px[a], w.py[a]}, pb[2] = {w.px[b], w.py[b]};
+      if (orient2d(pa, pb, x.data()) < 0) {
+        exit = k;
         break;
       }
     }
-    if (next == kNone) {  // x is in t (or on its boundary)
-      hint = t;
+    if (exit < 0) {  // x is in t (or on its boundary)
+      found = t;
       const double* c = &coef_[3 * static_cast<std::size_t>(t)];
       return c[0] + c[1] * (x.x() - origin_.x()) + c[2] * (x.y() - origin_.y());
     }
-    if (tri_.is_ghost(next)) {
-      hint = t;
-      return outside(x, next);
+    if (w.ghost_mask & (1u << exit)) {
+      found = t;
+      return outside(x, w.neighbour[exit]);
     }
     came_from = t;
-    t = next;
+    t = w.neighbour[exit];
   }
   REBAY_FAIL("background mesh: point location did not terminate at (" << x.x() << ", " << x.y()
                                                                       << ")");
@@ -117,7 +164,7 @@ double BackgroundMeshSizeField::outside(const Vec2& x, Index ghost) const {
     const Index a = tri_.vertex(g, 0), b = tri_.vertex(g, 1);
     double d2;
     const double t = segment_parameter(x, P[a], P[b], d2);
-    value = h_[a] + t * (h_[b] - h_[a]);
+    value = (1.0 - t) * h_[a] + t * h_[b];  // exactly h_a, h_b at the ends
     return d2;
   };
   auto faces_x = [&](Index g) { return orient2d(P[tri_.vertex(g, 0)], P[tri_.vertex(g, 1)], x) > 0; };
@@ -142,14 +189,15 @@ double BackgroundMeshSizeField::outside(const Vec2& x, Index ghost) const {
 }
 
 double BackgroundMeshSizeField::size(const Vec2& x) const {
-  Index hint = hint_.load(std::memory_order_relaxed);
+  std::uint64_t hint = hint_.load(std::memory_order_relaxed);
+  const std::uint64_t before = hint;
   const double h = evaluate(x, hint);
-  hint_.store(hint, std::memory_order_relaxed);
+  if (hint != before) hint_.store(hint, std::memory_order_relaxed);
   return h;
 }
 
 void BackgroundMeshSizeField::size_batch(std::span<const Vec2> xs, std::span<double> out) const {
-  Index hint = hint_.load(std::memory_order_relaxed);
+  std::uint64_t hint = hint_.load(std::memory_order_relaxed);
   for (std::size_t i = 0; i < xs.size(); ++i) out[i] = evaluate(xs[i], hint);
   hint_.store(hint, std::memory_order_relaxed);
 }
