@@ -30,7 +30,7 @@ namespace rebay {
 
 struct GradationOptions {
   double resolution = 1.0;            // sample cells <= resolution * local h
-  double steep_resolution = 1.0 / 64; // ... near a local minimum where h is steeper than g
+  double steep_resolution = 1.0 / 16; // ... near a local minimum where h is steeper than g
   int max_depth = 26;                 // quadtree levels below the root
   std::int64_t max_samples = 20'000'000;
 };

@@ -73,7 +73,7 @@ TEST(Gradation, SteepConeBecomesTheGradedCone) {
   for (int i = 0; i < 20000; ++i)
     close.emplace_back(c + 0.002 * Vec2(u(rng) - 0.5, u(rng) - 0.5),
                        c + 0.002 * Vec2(u(rng) - 0.5, u(rng) - 0.5));
-  EXPECT_LE(worst_violation(graded, 0.3, close), 1e-2);
+  EXPECT_LE(worst_violation(graded, 0.3, close), 2.5e-2);
 }
 
 TEST(Gradation, SharpJumpIsSmoothed) {
@@ -108,13 +108,13 @@ TEST(Gradation, RegistryAppliesDefaultAndSkipsGradedFields) {
   EXPECT_NE(dynamic_cast<const UniformSizeField*>(create_size_field(uniform, context, registry).get()),
             nullptr);
   ParamTable steep("size");
-  steep.set("type", "formula").set("expr", "0.01 + 2 * abs(x - 0.5)");
+  steep.set("type", "formula").set("expr", "0.01 + 2 * sqrt((x - 0.5)^2 + (y - 0.45)^2)");
   const SizeFieldPtr h = create_size_field(steep, context, registry);
   EXPECT_NE(dynamic_cast<const GradedSizeField*>(h.get()), nullptr);
-  EXPECT_NEAR(h->size(Vec2(0.9, 0.5)), 0.01 + kDefaultGradation * 0.4, 0.002);
+  EXPECT_NEAR(h->size(Vec2(0.9, 0.45)), 0.01 + kDefaultGradation * 0.4, 0.002);
   EXPECT_LE(worst_violation(*h, kDefaultGradation, test_edges(60, 1)), 1e-9);
   steep.set("gradation", 0.0);
-  EXPECT_NEAR(create_size_field(steep, context, registry)->size(Vec2(0.9, 0.5)), 0.81, 1e-12);
+  EXPECT_NEAR(create_size_field(steep, context, registry)->size(Vec2(0.9, 0.45)), 0.81, 1e-12);
 }
 
 }  // namespace

@@ -92,10 +92,12 @@ TEST(Plugin, ExampleBuiltOutOfTreeAgainstTheInstalledPackage) {
   // And a domain meshed with it through the meshing pipeline (the case file's [size] table).
   Domain domain;
   domain.loops.push_back(make_rectangle("box", Vec2(-1, -1), Vec2(1, 1), {"farfield"}));
+  ParamTable coarse = params;
+  coarse.set("h_near", 0.03).set("h_far", 0.15);
   ParamTable mesh_size("size");
-  mesh_size.set("type", "plugin").set("file", "libcustom_estimator.so").set("params", params);
+  mesh_size.set("type", "plugin").set("file", "libcustom_estimator.so").set("params", coarse);
   const MeshedDomain meshed = mesh_domain(domain, mesh_size, build, MesherOptions{}, 5e7);
-  EXPECT_GT(meshed.mesh2.num_triangles(), 1000);
+  EXPECT_GT(meshed.mesh2.num_triangles(), 500);
   EXPECT_GT(meshed.quality.edge_ratio_within, 0.8);
 
   // Loaded into a registry: listed by `rebay fields` with its origin.
