@@ -1,8 +1,10 @@
 #include "config/case_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
+#include "config/case_sections.hpp"
 #include "config/toml_params.hpp"
 #include "core/error.hpp"
 #include "io/poly_reader.hpp"
@@ -133,7 +135,7 @@ BoundaryLoop build_curve(const ParamTable& c, std::size_t index, const std::file
   }
 }
 
-MesherOptions build_mesher(const ParamTable& m) {
+const std::vector<ParamSpec>& mesher_specs() {
   static const std::vector<ParamSpec> specs = {
       S::with_default("method", std::int64_t{2}, "1 = Voronoi vertex (section 5), 2 = Voronoi segment (section 6)"),
       S::with_default("delta", 1.3, "acceptance ratio of section 6.3"),
@@ -142,7 +144,11 @@ MesherOptions build_mesher(const ParamTable& m) {
       S::with_default("protection", std::string("constrained"), "constrained | paper"),
       S::with_default("front_order", std::string("relative"), "relative | circumradius"),
       S::with_default("max_points", std::int64_t{0}, "refuse meshes with more points (0 = no limit)")};
-  m.validate(specs);
+  return specs;
+}
+
+MesherOptions build_mesher(const ParamTable& m) {
+  m.validate(mesher_specs());
   MesherOptions o;
   const std::int64_t method = m.get_integer("method", 2);
   if (method != 1 && method != 2) m.fail("method", "must be 1 or 2, got " + std::to_string(method));
@@ -163,12 +169,20 @@ MesherOptions build_mesher(const ParamTable& m) {
   return o;
 }
 
-OutputOptions build_output(const ParamTable& o, const std::filesystem::path& case_dir) {
+const std::vector<ParamSpec>& output_specs() {
   static const std::vector<ParamSpec> specs = {
       S::with_default("directory", std::string("output"), "output directory, relative to the case"),
       S::optional_param("formats", T::StringList, "vtu, su2, msh"),
-      S::with_default("previews", true, "PNG previews")};
-  o.validate(specs);
+      S::with_default("previews", true, "PNG previews"),
+      S::optional_param("fields", T::StringList, "solution point arrays to write"),
+      S::with_default("preview_field", std::string("mach"), "the colour map of solution previews"),
+      S::optional_param("preview_view", T::DoubleList, "[xmin, ymin, xmax, ymax] shown in previews"),
+      S::with_default("preview_width", std::int64_t{1200}, "preview width in pixels")};
+  return specs;
+}
+
+OutputOptions build_output(const ParamTable& o, const std::filesystem::path& case_dir) {
+  o.validate(output_specs());
   OutputOptions out;
   const std::filesystem::path dir = o.get_string("directory", "output");
   out.directory = dir.is_absolute() ? dir : case_dir / dir;
@@ -178,17 +192,77 @@ OutputOptions build_output(const ParamTable& o, const std::filesystem::path& cas
       if (f != "vtu" && f != "su2" && f != "msh") o.fail("formats", "unknown format '" + f + "'; allowed: vtu, su2, msh");
   }
   out.previews = o.get_bool("previews", true);
+  if (o.contains("fields")) {
+    out.fields = o.get_strings("fields");
+    for (const std::string& f : out.fields) config::one_of(o, "fields", f, known_solution_fields(), "field");
+  }
+  out.preview_field =
+      config::one_of(o, "preview_field", o.get_string("preview_field", "mach"), known_solution_fields(), "field");
+  if (out.preview_field == "velocity") o.fail("preview_field", "must be a scalar field, not velocity");
+  if (o.contains("preview_view")) {
+    out.preview_view = o.get_doubles("preview_view");
+    const auto& v = out.preview_view;
+    if (v.size() != 4 || !(v[0] < v[2] && v[1] < v[3]))
+      o.fail("preview_view", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+  }
+  out.preview_width = config::int_in_range(o, "preview_width", o.get_integer("preview_width", 1200), 100, 8000);
   return out;
+}
+
+const std::vector<ParamSpec>& geometry_specs() {
+  static const std::vector<ParamSpec> specs = {
+      S::optional_param("boundary", T::TableList, "curves: the first is the outer boundary, the rest holes"),
+      S::optional_param("poly", T::String, "a Triangle .poly file"),
+      S::optional_param("poly_markers", T::Table, "segment marker -> boundary marker name")};
+  return specs;
+}
+
+const std::vector<ParamSpec>& case_specs() {
+  static const std::vector<ParamSpec> specs = {S::optional_param("name", T::String, "case name"),
+                                               S::with_default("dimension", std::int64_t{2}, "2 or 3")};
+  return specs;
+}
+
+// Applies "section.key=value" (value in TOML syntax) to the parsed file, before any validation.
+void apply_override(ParamTable& root, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  const std::string path = assignment.substr(0, eq);
+  const std::size_t dot = path.find('.');
+  REBAY_CHECK(eq != std::string::npos && dot != std::string::npos && dot > 0 && dot + 1 < path.size(),
+              "--set " << assignment << ": expected SECTION.KEY=VALUE, e.g. --set adaptation.cycles=2");
+  auto trim = [](std::string t) {
+    t.erase(0, t.find_first_not_of(" \t"));
+    t.erase(t.find_last_not_of(" \t") + 1);
+    return t;
+  };
+  const std::string section = trim(path.substr(0, dot)), key = trim(path.substr(dot + 1));
+  const ParamTable parsed = parse_toml_text("v = " + assignment.substr(eq + 1), "--set " + assignment);
+  const ParamTable::Entry* value = parsed.find("v");
+  REBAY_CHECK(value, "--set " << assignment << ": no value");
+  const std::vector<std::string> sections = section_names();
+  if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+    const std::string near = closest_match(section, sections);
+    REBAY_FAIL("--set " << assignment << ": unknown section '" << section << "'"
+                        << (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  ParamTable table = root.contains(section) ? root.get_table(section) : ParamTable(section);
+  table.set(key, value->value, SourceLocation{"--set " + assignment, 0, 0});
+  const SourceLocation where = root.contains(section) ? root.location_of(section) : SourceLocation{};
+  root.set(section, std::move(table), where);
+}
+
+std::vector<std::string> geometry_markers(const Domain& domain) {
+  std::vector<std::string> markers;
+  for (const BoundaryLoop& loop : domain.loops)
+    for (const CurvePiece& piece : loop.pieces)
+      if (std::find(markers.begin(), markers.end(), piece.marker) == markers.end()) markers.push_back(piece.marker);
+  return markers;
 }
 
 }  // namespace
 
 Domain build_domain(const ParamTable& g, const std::filesystem::path& base_dir) {
-  static const std::vector<ParamSpec> specs = {
-      S::optional_param("boundary", T::TableList, "curves: the first is the outer boundary, the rest holes"),
-      S::optional_param("poly", T::String, "a Triangle .poly file"),
-      S::optional_param("poly_markers", T::Table, "segment marker -> boundary marker name")};
-  g.validate(specs);
+  g.validate(geometry_specs());
   Domain domain;
   if (g.contains("poly")) {
     if (g.contains("boundary")) g.fail("poly", "give either geometry.poly or [[geometry.boundary]] curves, not both");
@@ -221,7 +295,48 @@ const ParamTable& CaseConfig::section(const std::string& section_name) const {
 
 std::vector<std::string> known_sections() { return section_names(); }
 
-CaseConfig load_case(const std::filesystem::path& case_dir_or_file) {
+std::vector<std::string> known_keys(const std::string& section) {
+  auto keys = [](const std::vector<ParamSpec>& specs) {
+    std::vector<std::string> out;
+    for (const ParamSpec& s : specs) out.push_back(s.key);
+    return out;
+  };
+  if (section == "case") return keys(case_specs());
+  if (section == "geometry") {
+    std::vector<std::string> out = keys(geometry_specs());
+    for (const char* k : {"type", "name", "marker", "markers", "points", "lower", "upper", "center", "radius",
+                          "radii", "angle", "digits", "file", "chord", "origin"})
+      out.push_back(k);
+    return out;
+  }
+  if (section == "mesher") return keys(mesher_specs());
+  if (section == "output") return keys(output_specs());
+  if (section == "flow") return keys(config::flow_specs());
+  if (section == "solver") return keys(config::solver_specs());
+  if (section == "adaptation") return keys(config::adaptation_specs());
+  if (section == "boundary") return {"type", "monitor", "vortex"};
+  return {};  // size: the providers' keys (SizeFieldRegistry)
+}
+
+void require_flow_case(const CaseConfig& config) {
+  REBAY_CHECK(config.flow.present, config.file.string() << ": this case has no [flow] section; solving needs "
+                                                        << "at least [flow] mach = ... and a [boundary] condition "
+                                                        << "for every marker");
+  const std::vector<std::string> markers = geometry_markers(config.domain);
+  for (const std::string& m : markers) {
+    const bool found = std::any_of(config.boundary.conditions.begin(), config.boundary.conditions.end(),
+                                   [&](const BoundaryConditionOption& c) { return c.marker == m; });
+    if (!found) {
+      const ParamTable& b = config.section("boundary");
+      const std::string where = to_string(config.root.contains("boundary") ? b.location() : SourceLocation{config.file.string(), 0, 0});
+      REBAY_FAIL(where << ": boundary: the marker '" << m << "' has no boundary condition; add for example "
+                       << m << " = \"slip_wall\" (allowed: slip_wall, symmetry, far_field, supersonic_inflow, "
+                       << "supersonic_outflow)");
+    }
+  }
+}
+
+CaseConfig load_case(const std::filesystem::path& case_dir_or_file, const std::vector<std::string>& overrides) {
   CaseConfig config;
   std::error_code ec;
   const std::filesystem::path given = std::filesystem::absolute(case_dir_or_file, ec);
@@ -235,14 +350,14 @@ CaseConfig load_case(const std::filesystem::path& case_dir_or_file) {
   REBAY_CHECK(std::filesystem::is_regular_file(config.file, ec),
               config.file.string() << ": no case file here (a case is a directory with a case.toml)");
   config.root = parse_toml_file(config.file);
+  for (const std::string& assignment : overrides) apply_override(config.root, assignment);
   const ParamTable& root = config.root;
   std::vector<ParamSpec> sections;
   for (const std::string& s : section_names()) sections.push_back(S::optional_param(s, T::Table, s));
   root.validate(sections);
 
   const ParamTable& c = config.section("case");
-  c.validate(std::vector<ParamSpec>{S::optional_param("name", T::String, "case name"),
-                                    S::with_default("dimension", std::int64_t{2}, "2 or 3")});
+  c.validate(case_specs());
   config.name = c.get_string("name", config.directory.filename().string());
   config.dimension = static_cast<int>(c.get_integer("dimension", 2));
   if (config.dimension != 2 && config.dimension != 3) c.fail("dimension", "must be 2 or 3");
@@ -252,6 +367,12 @@ CaseConfig load_case(const std::filesystem::path& case_dir_or_file) {
   config.size = config.section("size");
   config.mesher = build_mesher(config.section("mesher"));
   config.output = build_output(config.section("output"), config.directory);
+  config.flow = config::build_flow(config.section("flow"));
+  config.flow.present = root.contains("flow");
+  config.boundary = config::build_boundary(config.section("boundary"), geometry_markers(config.domain));
+  config.solver = config::build_solver(config.section("solver"));
+  if (root.contains("adaptation")) config.adaptation = config::build_adaptation(config.section("adaptation"));
+  if (root.contains("boundary") || root.contains("solver") || root.contains("adaptation")) require_flow_case(config);
   return config;
 }
 
