@@ -13,7 +13,8 @@
 //
 // h is chosen per tool and target so that every tool gets about the same number of triangles: two
 // calibration runs per tool (about 1e4 and 1e5 triangles) fit N(h) = a / h^2 + b / h, which is
-// solved for the target. Each measurement is repeated (default 3 times) and the best time is kept.
+// solved for the target. Each measurement is repeated (default 3 times, the tools taking turns) and
+// the best time is kept.
 //
 // Columns: wall s / cpu s (best of the repeats; CPU time is printed because the benchmark machine
 // is shared, and it is what the load disturbs least), tri/s = triangles / wall s, /rebay and
@@ -326,23 +327,29 @@ int main(int argc, char** argv) {
       std::printf("# %-5s calibration N(h) = %.4f / h^2 + %.3f / h\n", t.name.c_str(), t.a, t.b);
     }
     std::fflush(stdout);
+    // The repeats are interleaved (round k runs every tool once), so that a change of the machine's
+    // load during the run hits every tool alike.
     std::vector<Row> rows;
     for (double target : targets) {
+      const std::size_t first = rows.size();
+      const double inf = std::numeric_limits<double>::infinity();
       for (const Tool& t : tools) {
         Row row{t.name, target, h_for(t, target), {}};
-        const double inf = std::numeric_limits<double>::infinity();
         row.best.seconds = row.best.cpu = row.best.process_seconds = row.best.process_cpu = inf;
-        for (int k = 0; k < repeat; ++k) {
-          const Run r = t.run(row.h, k == 0);
+        rows.push_back(row);
+      }
+      for (int k = 0; k < repeat; ++k) {
+        for (std::size_t i = 0; i < tools.size(); ++i) {
+          Row& row = rows[first + i];
+          const Run r = tools[i].run(row.h, k == 0);
           if (k == 0) row.best.quality = r.quality, row.best.triangles = r.triangles;
           row.best.seconds = std::min(row.best.seconds, r.seconds);  // best of each figure
           row.best.cpu = std::min(row.best.cpu, r.cpu);
           row.best.process_seconds = std::min(row.best.process_seconds, r.process_seconds);
           row.best.process_cpu = std::min(row.best.process_cpu, r.process_cpu);
-          std::fprintf(stderr, "  %-5s %8.0e  wall %.3f s  cpu %.3f s  (load %s)\n", t.name.c_str(), target, r.seconds,
-                       r.cpu, loadavg().c_str());
+          std::fprintf(stderr, "  %-5s %8.0e  wall %.3f s  cpu %.3f s  (load %s)\n", row.tool.c_str(), target,
+                       r.seconds, r.cpu, loadavg().c_str());
         }
-        rows.push_back(row);
       }
     }
 
