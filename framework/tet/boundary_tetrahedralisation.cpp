@@ -25,6 +25,21 @@ std::string point_text(const Vec3& p) {
   return o.str();
 }
 
+// Surface triangles as faces of the tetrahedralisation: the hull's faces by table (a box's surface),
+// the others (holes) through the star of a vertex.
+class SurfaceFaceFinder {
+ public:
+  explicit SurfaceFaceFinder(const Tetrahedralisation& tet) : hull_(tet, true), stars_(tet) {}
+  Index find(const Index* v, int& slot, bool oriented) {
+    const Index t = hull_.find(v[0], v[1], v[2], slot, oriented);
+    return t != kNone ? t : stars_.find_face(v[0], v[1], v[2], slot, oriented);
+  }
+
+ private:
+  FaceTable hull_;
+  VertexStars stars_;
+};
+
 // The surface triangles around each edge, kept up to date while triangles are split and flipped.
 struct EdgeMap {
   std::unordered_map<std::uint64_t, std::vector<Index>> edge2tris;
@@ -64,13 +79,16 @@ class SurfaceRecovery {
   }
 
   Index run() {
+    if (!find_missing()) return 0;  // usually every triangle is there already
+    // Re-cut the flat parts first (all edges: a fan may need flips away from its missing triangles).
     for (Index t = 0; t < s_.num_triangles(); ++t)
       for (int j = 0; j < 3; ++j) flip_stack_.push_back(edge_key(s_.tri2vert[3 * t + j], s_.tri2vert[3 * t + (j + 1) % 3]));
     flip_planar_edges();
-    for (Index t = 0; t < s_.num_triangles(); ++t) work_.push_back(t);
     const std::size_t max_insertions = 64 * static_cast<std::size_t>(s_.num_triangles()) + 10000;
     std::size_t insertions = 0;
-    while (!work_.empty()) {
+    // An insertion may delete a face that was there when its triangle was checked: when the queue
+    // runs dry, check all of them again.
+    while (!work_.empty() || find_missing()) {
       const Index t = work_.front();
       work_.pop_front();
       const Index tv[3] = {s_.tri2vert[3 * t], s_.tri2vert[3 * t + 1], s_.tri2vert[3 * t + 2]};
@@ -107,6 +125,15 @@ class SurfaceRecovery {
   }
 
  private:
+  // Queues the surface triangles that are not faces of the tetrahedralisation; false if none.
+  bool find_missing() {
+    SurfaceFaceFinder faces(tet_);
+    int slot = 0;
+    for (Index t = 0; t < s_.num_triangles(); ++t)
+      if (faces.find(&s_.tri2vert[3 * t], slot, false) == kNone) work_.push_back(t);
+    return !work_.empty();
+  }
+
   void split(Index u, Index w, const Vec3& x) {
     const Index v = tet_.num_vertices();
     tet_.points.push_back(x);
@@ -217,11 +244,11 @@ void mark_surface_and_classify(VolumeMesh& vm) {
   const SurfaceMesh& s = vm.surface;
   if (tet.vert2tet.size() != tet.points.size()) tet.build_vert2tet();
   tet.tet2flags.assign(static_cast<std::size_t>(tet.num_tets()), 0);
-  VertexStars stars(tet);
+  SurfaceFaceFinder faces(tet);
   for (Index f = 0; f < s.num_triangles(); ++f) {
     const Index* v = &s.tri2vert[3 * f];
     int slot = 0;
-    const Index t = stars.find_face(v[0], v[1], v[2], slot, false);
+    const Index t = faces.find(v, slot, false);
     REBAY_CHECK(t != kNone, "internal: surface triangle " << f << " is not a face of the tetrahedralisation");
     const Index n = tet.tet2tet[4 * t + slot];
     tet.tet2flags[t] |= kConstrainedFaceFlag[slot];
@@ -260,11 +287,11 @@ void mark_surface_and_classify(VolumeMesh& vm) {
 std::string check_surface_conformity(const VolumeMesh& vm) {
   const Tetrahedralisation& tet = vm.tet;
   const SurfaceMesh& s = vm.surface;
-  VertexStars stars(tet);
+  SurfaceFaceFinder faces(tet);
   for (Index f = 0; f < s.num_triangles(); ++f) {
     const Index* v = &s.tri2vert[3 * f];
     int slot = 0;
-    const Index t = stars.find_face(v[0], v[1], v[2], slot, true);
+    const Index t = faces.find(v, slot, true);
     std::ostringstream err;
     if (t == kNone) {
       err << "surface triangle " << f << " at " << point_text(s.points[v[0]]) << " is not a face of the mesh";

@@ -39,7 +39,7 @@ Index TetInserter::locate(const Vec3& p, Index hint) {
       const Index n = tet_.tet2tet[4 * t + k];
       if (n == previous) continue;  // we came from there: p is on this side of that face
       const int* f = kTetFace[k];
-      if (orient3d(x[v[f[0]]], x[v[f[1]]], x[v[f[2]]], p) > 0) {
+      if (orient3d_axis_aware(x[v[f[0]]], x[v[f[1]]], x[v[f[2]]], p) > 0) {
         next = n;
         break;
       }
@@ -114,6 +114,13 @@ bool TetInserter::find_cavity(const Vec3& p, Index seed, CavityRule rule) {
   while (!stack_.empty()) {
     const Index t = stack_.back();
     stack_.pop_back();
+    // The four neighbours' marks and vertices are read next: ask for them together (the walk over a
+    // large mesh is bound by memory latency, not arithmetic).
+    for (int k = 0; k < 4; ++k) {
+      const Index n = tet_.tet2tet[4 * t + k];
+      __builtin_prefetch(&mark_[n]);
+      __builtin_prefetch(&tet_.tet2vert[4 * n]);
+    }
     for (int k = 0; k < 4; ++k) {
       const Index n = tet_.tet2tet[4 * t + k];
       const std::uint32_t m = mark_[n];

@@ -12,6 +12,16 @@
 
 namespace rebay {
 
+// orient3d with an exact shortcut for the commonest degeneracy of meshing: four points with one
+// coordinate in common lie in an axis-aligned plane (a box face), and the determinant, having a zero
+// column, is exactly 0. The floating-point filter cannot decide a zero, so this saves the exact
+// evaluation; any other input goes to orient3d.
+inline int orient3d_axis_aware(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  for (int i = 0; i < 3; ++i)
+    if (a[i] == b[i] && b[i] == c[i] && c[i] == d[i]) return 0;
+  return orient3d(a, b, c, d);
+}
+
 // For p in the plane of a, b, c (orient3d(a, b, c, p) == 0, a, b, c not collinear): +1 if p lies
 // strictly inside the circumcircle of abc, 0 on it, -1 outside. Exact: the sphere through a, b, c
 // and any point q off their plane cuts the plane exactly in that circle, so the sign is insphere's
@@ -44,7 +54,7 @@ inline bool tet_in_conflict(const Tetrahedralisation& tet, Index t, const Vec3& 
   const Vec3& b = tet.points[v[1]];
   const Vec3& c = tet.points[v[2]];
   if (v[3] != kInfinite) return insphere(a, b, c, tet.points[v[3]], p) > 0;
-  const int o = orient3d(a, b, c, p);
+  const int o = orient3d_axis_aware(a, b, c, p);
   if (o != 0) return o > 0;
   return coplanar_incircle(a, b, c, p) > 0;
 }

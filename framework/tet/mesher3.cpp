@@ -17,11 +17,16 @@ namespace {
 // Tetrahedron classes of section 6.1 (external tetrahedra are tet.is_exterior() and the ghosts).
 enum class Status : std::uint8_t { kUnset, kAccepted, kActive, kWaiting };
 
+// The heap orders by key, then by push order (later first). Keys are rounded to buckets of ratio
+// `bucket` (see TetMesherOptions::front_bucket): within a bucket the most recently pushed
+// tetrahedron, next to the last insertion, comes first, so that consecutive insertions stay close
+// in space and in memory.
 struct HeapEntry {
   double key;
+  std::uint64_t seq;
   Index t;
   std::uint32_t version;
-  bool operator<(const HeapEntry& o) const { return key < o.key || (key == o.key && t > o.t); }
+  bool operator<(const HeapEntry& o) const { return key < o.key || (key == o.key && seq < o.seq); }
 };
 
 class Generator {
@@ -30,6 +35,7 @@ class Generator {
       : vm_(vm), tet_(vm.tet), size_(size), options_(options), stats_(stats), inserter_(tet_) {
     rule_ = options.protection == BoundaryProtection::kConstrainedCavity ? CavityRule::kStopAtConstraints
                                                                          : CavityRule::kRejectExterior;
+    if (options.front_bucket > 1.0) log_bucket_ = std::log(options.front_bucket);
     std::vector<HeapEntry> storage;
     storage.reserve(1024);
     heap_ = std::priority_queue<HeapEntry>(std::less<HeapEntry>(), std::move(storage));
@@ -68,7 +74,10 @@ class Generator {
     }
   }
   bool interior(Index t) const { return tet_.is_interior(t); }
-  void push(Index t, double key) { heap_.push({key, t, version_[t]}); }
+  void push(Index t, double key) {
+    if (log_bucket_ > 0) key = std::floor(std::log(key) / log_bucket_);
+    heap_.push({key, ++seq_, t, version_[t]});
+  }
   bool current(const HeapEntry& e) const { return version_[e.t] == e.version; }
 
   // Inserts x as a new vertex; false (and no trace) if refused. The cavity must contain
@@ -290,6 +299,8 @@ class Generator {
   std::vector<std::uint32_t> version_;
   std::vector<double> key_;  // heap key (relative circumradius) of each classified tetrahedron
   std::priority_queue<HeapEntry> heap_;
+  std::uint64_t seq_ = 0;
+  double log_bucket_ = 0;  // log(options.front_bucket), 0 = exact keys
 };
 
 }  // namespace

@@ -32,39 +32,59 @@ class Improver {
   }
 
   void run() {
-    for (int round = 0; round < options_.rounds; ++round) {
-      std::vector<Index> bad;
-      for (Index t = 0; t < tet_.num_tets(); ++t)
-        if (tet_.is_interior(t) && quality(t) < options_.target_deg) bad.push_back(t);
-      if (bad.empty()) break;
+    // The first round looks at every tetrahedron; later ones at the bad ones left and at those the
+    // previous round created or moved (touched_).
+    const double cos_target = std::cos(options_.target_deg * M_PI / 180.0);
+    std::vector<Index> candidates;
+    for (Index t = 0; t < tet_.num_tets(); ++t)
+      if (tet_.is_interior(t) && is_bad(t, cos_target)) candidates.push_back(t);
+    std::vector<std::uint32_t> seen_tet;
+    std::uint32_t stamp = 0;
+    for (int round = 0; round < options_.rounds && !candidates.empty(); ++round) {
       // Worst first.
       std::vector<std::pair<double, Index>> order;
-      for (Index t : bad) order.emplace_back(quality(t), t);
+      for (Index t : candidates)
+        if (tet_.is_interior(t) && is_bad(t, cos_target)) order.emplace_back(quality(t), t);
+      if (order.empty()) break;
       std::sort(order.begin(), order.end());
+      touched_.clear();
       const std::int64_t changes_before = stats_.flips23 + stats_.flips32 + stats_.moves;
       if (options_.flips)
         for (const auto& [q, t] : order)
-          if (tet_.is_interior(t) && quality(t) < options_.target_deg) try_flips(t);
+          if (tet_.is_interior(t) && is_bad(t, cos_target)) try_flips(t);
       if (options_.relocate) {
         std::vector<Index> verts;
         for (const auto& [q, t] : order) {
-          if (!tet_.is_interior(t) || quality(t) >= options_.target_deg) continue;
+          if (!tet_.is_interior(t) || !is_bad(t, cos_target)) continue;
           for (int k = 0; k < 4; ++k) verts.push_back(tet_.tet2vert[4 * t + k]);
         }
-        std::vector<char> seen(tet_.points.size(), 0);
-        for (Index v : verts) {
-          if (seen[v]) continue;
-          seen[v] = 1;
-          relocate(v);
-        }
+        std::sort(verts.begin(), verts.end());
+        verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+        // In the order of the worst tetrahedra first would be better still, but the sort keeps the
+        // passes reproducible and cache-friendly.
+        for (Index v : verts) relocate(v);
       }
       if (stats_.flips23 + stats_.flips32 + stats_.moves == changes_before) break;
+      // Next round: what is still bad among the old candidates and what changed.
+      if (seen_tet.size() < static_cast<std::size_t>(tet_.num_tets())) seen_tet.resize(static_cast<std::size_t>(tet_.num_tets()), 0);
+      ++stamp;
+      std::vector<Index> next;
+      for (const auto& [q, t] : order) touched_.push_back(t);
+      for (Index t : touched_) {
+        if (t < 0 || t >= tet_.num_tets() || seen_tet[t] == stamp) continue;
+        seen_tet[t] = stamp;
+        if (tet_.is_interior(t) && is_bad(t, cos_target)) next.push_back(t);
+      }
+      candidates.swap(next);
     }
   }
 
  private:
   const Vec3& point(Index t, int k) const { return tet_.points[tet_.tet2vert[4 * t + k]]; }
   double quality(Index t) const { return tet_min_dihedral(point(t, 0), point(t, 1), point(t, 2), point(t, 3)); }
+  bool is_bad(Index t, double cos_target) const {
+    return tet_min_dihedral_cosine(point(t, 0), point(t, 1), point(t, 2), point(t, 3)) > cos_target;
+  }
   static double quality_of(const std::array<Index, 4>& v, const std::vector<Vec3>& x) {
     return tet_min_dihedral(x[v[0]], x[v[1]], x[v[2]], x[v[3]]);
   }
@@ -175,6 +195,7 @@ class Improver {
     }
     for (Index t : ids)
       for (int s = 0; s < 4; ++s) tet_.vert2tet[tet_.tet2vert[4 * t + s]] = t;
+    touched_.insert(touched_.end(), ids.begin(), ids.end());
   }
 
   // Orders {a, b, c, d} positively; false if they are coplanar.
@@ -366,6 +387,7 @@ class Improver {
     if (best_x != start) {
       tet_.points[v] = best_x;
       ++stats_.moves;
+      touched_.insert(touched_.end(), star_.begin(), star_.end());
     }
   }
 
@@ -375,6 +397,7 @@ class Improver {
   SliverStats& stats_;
   VertexStars stars_;
   std::vector<Index> star_;
+  std::vector<Index> touched_;  // tetrahedra created or moved in this round
   std::vector<VertexFreedom> freedom_;
 };
 
