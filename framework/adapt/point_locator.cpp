@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "geometry/predicates.hpp"
@@ -58,84 +59,149 @@ std::array<double, 3> inside_weights(const Vec2& p, const Vec2& a, const Vec2& b
 PointLocator::PointLocator(const Mesh2& mesh) : mesh_(mesh) {
   const Index nt = mesh.num_triangles();
   REBAY_CHECK(nt > 0, "point location: the mesh has no triangles");
-  Vec2 lo = mesh.points[mesh.tri2vert[0]], hi = lo;
-  for (const Index v : mesh.tri2vert) lo = lo.cwiseMin(mesh.points[v]), hi = hi.cwiseMax(mesh.points[v]);
-  const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(1e-300));
-  // About one cell per triangle.
-  cell_ = std::sqrt(size.x() * size.y() / static_cast<double>(nt));
-  if (!(cell_ > 0.0)) cell_ = std::max(size.x(), size.y());
-  nx_ = std::clamp(static_cast<int>(std::ceil(size.x() / cell_)), 1, 4096);
-  ny_ = std::clamp(static_cast<int>(std::ceil(size.y() / cell_)), 1, 4096);
-  cell_ = std::max(size.x() / nx_, size.y() / ny_) * (1.0 + 1e-12);
-  lo_ = lo;
-  auto index = [&](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_)), 0, n - 1);
+  // Adjacency by matching directed edges: edge k of t is (v[k+1], v[k+2]).
+  tri2tri_.assign(3 * static_cast<std::size_t>(nt), kNone);
+  std::unordered_map<std::uint64_t, Index> half;  // (a, b) -> 3 t + k
+  half.reserve(3 * static_cast<std::size_t>(nt));
+  auto key = [](Index a, Index b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
   };
-  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-  std::vector<Index> count(cells + 1, 0);
-  auto visit = [&](Index t, auto&& fn) {
-    Vec2 a = mesh.points[mesh.tri2vert[3 * t]], b = a;
-    for (int k = 1; k < 3; ++k) a = a.cwiseMin(mesh.points[mesh.tri2vert[3 * t + k]]),
-                                b = b.cwiseMax(mesh.points[mesh.tri2vert[3 * t + k]]);
-    const int i0 = index(a.x(), lo_.x(), nx_), i1 = index(b.x(), lo_.x(), nx_);
-    const int j0 = index(a.y(), lo_.y(), ny_), j1 = index(b.y(), lo_.y(), ny_);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) fn(cell_of(i, j));
-  };
-  for (Index t = 0; t < nt; ++t) visit(t, [&](std::size_t c) { ++count[c + 1]; });
-  for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
-  offsets_ = count;
-  cell2tri_.resize(static_cast<std::size_t>(count[cells]));
-  std::vector<Index> fill(count.begin(), count.end() - 1);
-  for (Index t = 0; t < nt; ++t) visit(t, [&](std::size_t c) { cell2tri_[fill[c]++] = t; });
-}
-
-void PointLocator::test_cell(std::size_t cell, const Vec2& x, PointLocation& best) const {
-  for (Index k = offsets_[cell]; k < offsets_[cell + 1]; ++k) {
-    const Index t = cell2tri_[k];
-    const Vec2& a = mesh_.points[mesh_.tri2vert[3 * t]];
-    const Vec2& b = mesh_.points[mesh_.tri2vert[3 * t + 1]];
-    const Vec2& c = mesh_.points[mesh_.tri2vert[3 * t + 2]];
-    if (orient2d(a, b, x) >= 0 && orient2d(b, c, x) >= 0 && orient2d(c, a, x) >= 0) {
-      best.triangle = t;
-      best.weights = inside_weights(x, a, b, c);
-      best.inside = true;
-      best.distance = 0.0;
-      return;
+  for (Index t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) half.emplace(key(mesh.tri2vert[3 * t + (k + 1) % 3], mesh.tri2vert[3 * t + (k + 2) % 3]), 3 * t + k);
+  for (Index t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto it = half.find(key(mesh.tri2vert[3 * t + (k + 2) % 3], mesh.tri2vert[3 * t + (k + 1) % 3]));
+      if (it != half.end()) tri2tri_[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)] = it->second / 3;
+      else bedges_.emplace_back(t, k);
     }
-    const std::array<double, 3> w = nearest_weights(x, a, b, c);
-    const double d = (w[0] * a + w[1] * b + w[2] * c - x).norm();
-    if (best.triangle == kNone || d < best.distance) {
-      best.triangle = t;
-      best.weights = w;
-      best.distance = d;
-    }
+  // k-d tree of the centroids: kd_order_[lo, hi) has its median at (lo + hi) / 2, split on the wider
+  // coordinate of the range's box.
+  kd_order_.resize(static_cast<std::size_t>(nt));
+  for (Index t = 0; t < nt; ++t) kd_order_[t] = t;
+  std::vector<Vec2> centroid(static_cast<std::size_t>(nt));
+  for (Index t = 0; t < nt; ++t)
+    centroid[t] = (mesh.points[mesh.tri2vert[3 * t]] + mesh.points[mesh.tri2vert[3 * t + 1]] +
+                   mesh.points[mesh.tri2vert[3 * t + 2]]) / 3.0;
+  kd_split_.assign(static_cast<std::size_t>(nt), 0);
+  std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, kd_order_.size()}};
+  while (!ranges.empty()) {
+    const auto [lo, hi] = ranges.back();
+    ranges.pop_back();
+    if (hi - lo < 2) continue;
+    Vec2 a = centroid[kd_order_[lo]], b = a;
+    for (std::size_t i = lo; i < hi; ++i) a = a.cwiseMin(centroid[kd_order_[i]]), b = b.cwiseMax(centroid[kd_order_[i]]);
+    const int axis = (b.x() - a.x()) >= (b.y() - a.y()) ? 0 : 1;
+    const std::size_t mid = (lo + hi) / 2;
+    std::nth_element(kd_order_.begin() + static_cast<std::ptrdiff_t>(lo), kd_order_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     kd_order_.begin() + static_cast<std::ptrdiff_t>(hi),
+                     [&](Index p, Index q) { return centroid[p][axis] < centroid[q][axis]; });
+    kd_split_[mid] = static_cast<std::uint8_t>(axis);
+    ranges.push_back({lo, mid});
+    ranges.push_back({mid + 1, hi});
   }
+  kd_point_.resize(kd_order_.size());
+  for (std::size_t i = 0; i < kd_order_.size(); ++i) kd_point_[i] = centroid[kd_order_[i]];
 }
 
-PointLocation PointLocator::locate(const Vec2& x) const {
+Index PointLocator::nearest_centroid(const Vec2& x) const {
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  // Depth-first search with pruning by the splitting lines.
+  struct Range {
+    std::size_t lo, hi;
+  };
+  std::vector<Range> stack{{0, kd_point_.size()}};
+  while (!stack.empty()) {
+    const Range r = stack.back();
+    stack.pop_back();
+    if (r.lo >= r.hi) continue;
+    const std::size_t mid = (r.lo + r.hi) / 2;
+    const Vec2& p = kd_point_[mid];
+    const double d2 = (p - x).squaredNorm();
+    if (d2 < best_d2) best_d2 = d2, best = mid;
+    if (r.hi - r.lo == 1) continue;
+    const int axis = kd_split_[mid];
+    const double diff = x[axis] - p[axis];
+    const Range near = diff < 0 ? Range{r.lo, mid} : Range{mid + 1, r.hi};
+    const Range far = diff < 0 ? Range{mid + 1, r.hi} : Range{r.lo, mid};
+    if (diff * diff < best_d2) stack.push_back(far);  // pushed first: searched after the near side
+    stack.push_back(near);
+  }
+  // The far sides pushed before best_d2 shrank are re-checked against it when popped.
+  return kd_order_[best];
+}
+
+Index PointLocator::walk(Index t, const Vec2& x, int max_steps, Index& exit) const {
+  exit = kNone;
+  for (int step = 0; step < max_steps; ++step) {
+    const Index* v = &mesh_.tri2vert[3 * t];
+    Index next = kNone;
+    bool beyond_boundary = false;
+    for (int j = 0; j < 3 && next == kNone; ++j) {
+      const int k = (step + j) % 3;  // rotate the first edge tried: no cycles in a walk
+      if (orient2d(mesh_.points[v[(k + 1) % 3]], mesh_.points[v[(k + 2) % 3]], x) >= 0) continue;
+      const Index n = tri2tri_[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k)];
+      if (n == kNone) beyond_boundary = true;
+      else next = n;
+    }
+    if (next == kNone) {
+      if (!beyond_boundary) return t;  // x is on the inner side of all three edges
+      exit = t;
+      return kNone;
+    }
+    t = next;
+  }
+  return kNone;
+}
+
+PointLocation PointLocator::inside_location(Index t, const Vec2& x) const {
+  const Index* v = &mesh_.tri2vert[3 * t];
+  PointLocation at;
+  at.triangle = t;
+  at.inside = true;
+  at.weights = inside_weights(x, mesh_.points[v[0]], mesh_.points[v[1]], mesh_.points[v[2]]);
+  return at;
+}
+
+PointLocation PointLocator::outside(const Vec2& x) const {
   PointLocation best;
-  const double fx = (x.x() - lo_.x()) / cell_, fy = (x.y() - lo_.y()) / cell_;
-  const int ci = std::clamp(static_cast<int>(std::floor(fx)), 0, nx_ - 1);
-  const int cj = std::clamp(static_cast<int>(std::floor(fy)), 0, ny_ - 1);
-  test_cell(cell_of(ci, cj), x, best);
-  if (best.inside) return best;
-  // Rings of cells around (ci, cj); ring r holds the cells at Chebyshev distance r, all at least
-  // (r - 1) cells away from x (also when x lies outside the grid and (ci, cj) is clamped).
-  const int rmax = std::max(nx_, ny_);
-  for (int r = 1; r <= rmax; ++r) {
-    if (best.triangle != kNone && (r - 1) * cell_ > best.distance) break;
-    for (int j = cj - r; j <= cj + r; ++j) {
-      if (j < 0 || j >= ny_) continue;
-      const bool edge_row = j == cj - r || j == cj + r;
-      for (int i = ci - r; i <= ci + r; i += edge_row ? 1 : 2 * r) {
-        if (i < 0 || i >= nx_) continue;
-        test_cell(cell_of(i, j), x, best);
-        if (best.inside) return best;
-      }
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const auto& [t, k] : bedges_) {
+    const Index* v = &mesh_.tri2vert[3 * t];
+    const Vec2& a = mesh_.points[v[(k + 1) % 3]];
+    const Vec2& b = mesh_.points[v[(k + 2) % 3]];
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + s * ab - x).norm();
+    if (d < best.distance) {
+      best.distance = d;
+      best.triangle = t;
+      best.weights = {0.0, 0.0, 0.0};
+      best.weights[static_cast<std::size_t>((k + 1) % 3)] = 1.0 - s;
+      best.weights[static_cast<std::size_t>((k + 2) % 3)] = s;
     }
   }
   return best;
+}
+
+PointLocation PointLocator::locate(const Vec2& x) const {
+  Index exit = kNone;
+  const Index hint = hint_.load(std::memory_order_relaxed);
+  if (hint != kNone) {
+    const Index t = walk(hint, x, 64, exit);
+    if (t != kNone) {
+      if (t != hint) hint_.store(t, std::memory_order_relaxed);
+      return inside_location(t, x);
+    }
+  }
+  const Index start = nearest_centroid(x);
+  const Index t = walk(start, x, 4 * static_cast<int>(std::sqrt(static_cast<double>(mesh_.num_triangles()))) + 64, exit);
+  if (t != kNone) {
+    hint_.store(t, std::memory_order_relaxed);
+    return inside_location(t, x);
+  }
+  return outside(x);
 }
 
 void PointLocator::interpolate(const PointLocation& at, std::span<const double> values, int components,

@@ -1,14 +1,18 @@
 // Point location in a Mesh2 and barycentric (P1) interpolation of nodal values: what the solution
 // transfer and the estimated size fields evaluate.
 //
-// Triangles are binned by their bounding boxes on a uniform grid (about one triangle per cell on
-// average). A query tests the triangles of its cell with exact orientation predicates; a point in no
-// triangle (outside the old mesh, e.g. a new boundary point on a curved wall, or inside a hole) takes
-// the nearest triangle, found by searching rings of cells, and the barycentric coordinates of its
-// nearest point on it. const and thread-safe.
+// A query walks the triangle adjacency towards x (a visibility walk, exact orientation predicates)
+// from a start triangle: the triangle of the previous query (a relaxed atomic hint shared by the
+// threads, so spatially coherent queries - the mesher's - take a few steps), else the triangle whose
+// centroid is nearest to x (a k-d tree of centroids, so strongly graded meshes cost no more than
+// uniform ones). A walk that leaves the mesh through a boundary edge means x is outside it (e.g. a
+// new boundary point on a curved wall, or a point in a hole): x then takes the nearest boundary edge's
+// triangle and the barycentric coordinates of its nearest point. const and thread-safe.
 #pragma once
 
 #include <array>
+#include <atomic>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -27,6 +31,8 @@ struct PointLocation {
 class PointLocator {
  public:
   explicit PointLocator(const Mesh2& mesh);  // keeps a reference: the mesh must outlive the locator
+  PointLocator(const PointLocator&) = delete;
+  PointLocator& operator=(const PointLocator&) = delete;
 
   PointLocation locate(const Vec2& x) const;
 
@@ -38,15 +44,20 @@ class PointLocator {
   const Mesh2& mesh() const { return mesh_; }
 
  private:
-  void test_cell(std::size_t cell, const Vec2& x, PointLocation& best) const;
-  std::size_t cell_of(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + static_cast<std::size_t>(i); }
+  // Walks from t towards x for at most max_steps; returns the containing triangle, or kNone with
+  // `exit` = the triangle left through a boundary edge (or kNone if the step limit was reached).
+  Index walk(Index t, const Vec2& x, int max_steps, Index& exit) const;
+  Index nearest_centroid(const Vec2& x) const;
+  PointLocation outside(const Vec2& x) const;
+  PointLocation inside_location(Index t, const Vec2& x) const;
 
   const Mesh2& mesh_;
-  Vec2 lo_ = Vec2::Zero();
-  double cell_ = 1.0;
-  int nx_ = 1, ny_ = 1;
-  std::vector<Index> offsets_;    // per cell, into cell2tri_
-  std::vector<Index> cell2tri_;
+  std::vector<Index> tri2tri_;                 // neighbour across edge k (opposite vertex k), kNone at the boundary
+  std::vector<Index> kd_order_;                // triangles in k-d tree order (implicit, median splits)
+  std::vector<Vec2> kd_point_;                 // their centroids
+  std::vector<std::uint8_t> kd_split_;         // per tree node: the split axis
+  std::vector<std::pair<Index, int>> bedges_;  // boundary (triangle, edge slot)
+  mutable std::atomic<Index> hint_{kNone};
 };
 
 }  // namespace rebay
