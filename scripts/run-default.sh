@@ -5,4 +5,4 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
 cd "$root"
-./build/rebay mesh cases/ellipse_uniform
+./build/rebay run cases/naca0012
