@@ -137,7 +137,7 @@ WedgeFigures wedge_figures(const VtuMesh& m) {
   return w;
 }
 
-TEST(ShippedCases, DISABLED_WedgeShockRatioAngleAndResolution) {
+TEST(ShippedCases, WedgeShockRatioAngleAndResolution) {
   // The shipped setting (4 adaptations up to 8000 points, a few seconds): the resolution criterion needs
   // the last cycles.
   const VtuMesh m = run_case("wedge", "");
