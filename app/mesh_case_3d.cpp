@@ -167,6 +167,7 @@ int mesh_case_3d(const CaseConfig& config, const Mesh3dRequest& request) {
   options.volume.protection = config.mesher.protection;
   options.volume.front_order = config.mesher.front_order;
   options.volume.max_points = config.mesher.max_points;
+  options.slivers.smoothing_passes = config.mesher.smoothing_passes;  // 0 when smoothing = false
   Progress progress("meshing");
   options.volume.progress = [&progress](std::int64_t points) { progress.update(std::to_string(points) + " points"); };
   TetMeshResult r = mesh_tet_domain(domain, *size, options);

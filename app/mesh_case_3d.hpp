@@ -9,7 +9,8 @@
 //              closed triangulated surfaces strictly inside the outer boundary
 // [size] is any size-field provider (size3: uniform and formula know z; others are constant in z);
 // gradation is 2D only and refused. [mesher]: method, delta, protection, front_order and max_points
-// drive the volume generator, smoothing / smoothing_passes the 2D meshes of the box faces.
+// drive the volume generator; smoothing / smoothing_passes both the 2D meshes of the box faces and
+// the smart Laplacian passes of the tetrahedra (framework/tet/sliver_removal.hpp).
 #pragma once
 
 #include <filesystem>

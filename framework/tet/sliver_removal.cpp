@@ -31,6 +31,31 @@ class Improver {
     classify_vertices();
   }
 
+  void smooth(int passes) {
+    for (int pass = 0; pass < passes; ++pass)
+      for (Index v = 0; v < tet_.num_vertices(); ++v) {
+        if (freedom_[v].freedom == Freedom::kFixed || tet_.vert2tet[v] == kNone) continue;
+        star_ = stars_.around(v);
+        Vec3 centroid = Vec3::Zero();
+        int count = 0;
+        for (Index t : star_)
+          for (int s = 0; s < 4; ++s) {
+            const Index w = tet_.tet2vert[4 * t + s];
+            if (w == v || w == kInfinite) continue;
+            centroid += tet_.points[w];
+            ++count;
+          }
+        if (count == 0) continue;
+        const Vec3 x = constrain(v, centroid / count);
+        const double before = star_sigma(v, tet_.points[v]);
+        if (before < 0) continue;
+        if (star_sigma(v, x) > before) {
+          tet_.points[v] = x;
+          ++stats_.smoothing_moves;
+        }
+      }
+  }
+
   void run() {
     // The first round looks at every tetrahedron; later ones at the bad ones left and at those the
     // previous round created or moved (touched_).
@@ -311,6 +336,24 @@ class Improver {
     return q;
   }
 
+  // The smallest sigma over the interior tetrahedra of v's star with v at x, or -1 if a real
+  // tetrahedron of the star would not be strictly positive.
+  double star_sigma(Index v, const Vec3& x) const {
+    double q = 1;
+    const std::vector<Vec3>& p = tet_.points;
+    for (Index t : star_) {
+      if (tet_.is_ghost(t)) continue;
+      const Vec3* c[4];
+      for (int s = 0; s < 4; ++s) {
+        const Index w = tet_.tet2vert[4 * t + s];
+        c[s] = w == v ? &x : &p[w];
+      }
+      if (orient3d(*c[0], *c[1], *c[2], *c[3]) <= 0) return -1;
+      if (tet_.is_interior(t)) q = std::min(q, tet_sigma(*c[0], *c[1], *c[2], *c[3]));
+    }
+    return q;
+  }
+
   Vec3 constrain(Index v, Vec3 x) const {
     const Vec3& p = tet_.points[v];
     const VertexFreedom& fr = freedom_[v];
@@ -418,7 +461,9 @@ SliverStats remove_slivers(VolumeMesh& vm, const SliverOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   stats.min_dihedral_before = min_dihedral_deg(vm.tet);
   if (!vm.tet.has_flags()) vm.tet.enable_flags();
-  Improver(vm, options, stats).run();
+  Improver improver(vm, options, stats);
+  improver.smooth(options.smoothing_passes);
+  improver.run();
   stats.min_dihedral_after = min_dihedral_deg(vm.tet);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return stats;

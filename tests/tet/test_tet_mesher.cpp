@@ -246,6 +246,21 @@ TEST(TetMesher, SphereInBoxKeepsTheHoleEmpty) {
   EXPECT_GE(r.sliver_stats.min_dihedral_after, 15.0);
 }
 
+TEST(TetMesher, ClosedSurfaceAsTheOuterBoundary) {
+  // A ball given by its triangulated surface (turned inside out on purpose: it is reoriented).
+  SurfaceMesh ball = make_icosphere(Vec3(0.2, -0.1, 0.3), 1.0, 6, "wall");
+  SurfaceMesh inside_out;
+  append_surface(inside_out, ball, true);
+  TetDomain domain;
+  domain.outer = inside_out;
+  const UniformSizeField size(0.2);
+  TetMeshResult r = mesh_tet_domain(domain, size, small_options(MeshMethod::kVoronoiSegment));
+  expect_valid(r.volume);
+  EXPECT_NEAR(interior_volume(r.volume.tet), enclosed_volume6(ball) / 6, 1e-9);
+  EXPECT_GT(r.stats.inserted, 100);
+  EXPECT_GE(r.sliver_stats.min_dihedral_after, 15.0);
+}
+
 // The shipped cases through the program, on a small setting where the case allows (--size).
 std::string run_case(const std::string& name, const std::string& extra) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / ("rebay_test_tet_" + name);
