@@ -3,8 +3,9 @@
 //   rebay       rebay::mesh_tet_domain: box faces by the 2D method 2, boundary tetrahedralisation,
 //               3D method 2, sliver removal (default options); time = all of it, output excluded;
 //   tetgen      Debian's `tetgen -pqa<V>F` on a .poly of the cube (quality bound radius/edge 2, the
-//               default, volume bound V = h^3 / (6 sqrt 2), the regular tetrahedron's); time = TetGen's
-//               own "Total running seconds" minus its "Output seconds" (CPU = the process's CPU time);
+//               default, volume bound V = h^3 / (6 sqrt 2), the regular tetrahedron's); CPU = TetGen's
+//               own "Total running seconds" minus its "Output seconds" (TetGen measures them with
+//               clock(), i.e. CPU time); wall = the whole process (it includes writing the output);
 //   gmsh-del3d  `gmsh -3 -algo del3d -nt 1` on an OpenCASCADE Box with Mesh.MeshSizeMin/Max = h;
 //   gmsh-hxt    the same with `-algo hxt` (one thread); time = the sum of Gmsh's own "Done meshing
 //               1D/2D/3D" and "Done optimizing mesh" wall (CPU) times.
@@ -15,10 +16,12 @@
 // solved for the target.
 //
 // Columns: wall s / cpu s (best of the repeats; the machine is shared, so CPU time is printed too),
-// tets/s = tetrahedra / wall s, /rebay and cpu/reb = the tool's time over rebay's at the same target,
+// tets/s = tetrahedra / cpu s, /rebay and cpu/reb = the tool's time over rebay's at the same target,
 // s>=.95 and s>=.90 = fractions with sigma = 3 r_in / r_circ at least that, mean s, min and max
 // dihedral angle (degrees), edge ok = fraction of edges with length / h in [0.7, 1.4]. The sigma
-// histograms (Table I bins: [0, 0.35), [0.35, 0.40), ..., [0.95, 1]) follow the table.
+// histograms (Table I bins: [0, 0.35), [0.35, 0.40), ..., [0.95, 1]) follow the table, and for each
+// peer whether rebay's histogram is better: at every bin edge s, the fraction of rebay's tetrahedra
+// with sigma >= s is at least the peer's (rebay's sigma distribution dominates the peer's).
 //
 //   build/bench/bench_tet                                5e4 and 1e6; all tools; 1 repeat
 //   build/bench/bench_tet --quick                        5e4 only
@@ -133,7 +136,9 @@ Run run_tetgen(double h, bool with_quality) {
   REBAY_CHECK(status == 0, "tetgen failed (status " << status << "); its log:\n" << text);
   const double total = tetgen_reported(text, "Total running seconds:");
   const double output = tetgen_reported(text, "Output seconds:");
-  r.seconds = std::isnan(total) ? process_seconds : total - (std::isnan(output) ? 0.0 : output);
+  // TetGen's figures come from clock(): CPU time of the process, so they are compared with CPU times.
+  r.seconds = process_seconds;
+  if (!std::isnan(total)) r.cpu = total - (std::isnan(output) ? 0.0 : output);
   // cube.1.node / cube.1.ele (1-based, as the .poly).
   std::ifstream node(g_tmp / "cube.1.node"), ele(g_tmp / "cube.1.ele");
   long n = 0, dim = 0, attributes = 0, markers = 0;
@@ -331,12 +336,33 @@ int main(int argc, char** argv) {
       const rebay::TetQualityReport& q = r.best.quality;
       std::printf("%-10s %7.0e %7.4f %8ld %8.3f %8.3f %9.0f %7.2f %7.2f %6.3f %6.3f %6.3f %7.2f %7.2f %7.3f\n",
                   r.tool.c_str(), r.target, r.h, r.best.tets, r.best.seconds, r.best.cpu,
-                  static_cast<double>(r.best.tets) / r.best.seconds, ratio, cpu_ratio, q.fraction_sigma_095,
+                  static_cast<double>(r.best.tets) / r.best.cpu, ratio, cpu_ratio, q.fraction_sigma_095,
                   q.fraction_sigma_090, q.mean_sigma, q.min_dihedral_deg, q.max_dihedral_deg, q.edge_ratio_within);
     }
     std::printf("\nsigma histogram (fractions; bins [0,.35) [.35,.40) ... [.95,1]):\n");
     for (const Row& r : rows)
       std::printf("%-10s %7.0e  %s\n", r.tool.c_str(), r.target, rebay::sigma_histogram_line(r.best.quality).c_str());
+    // Dominance: fraction with sigma >= the lower edge of bin b, for every b.
+    auto at_least = [](const rebay::TetQualityReport& q, int b) {
+      long n = 0;
+      for (int k = b; k < rebay::TetQualityReport::kBins; ++k) n += q.sigma_histogram[static_cast<std::size_t>(k)];
+      return q.cells ? static_cast<double>(n) / static_cast<double>(q.cells) : 0.0;
+    };
+    for (const Row& r : rows) {
+      if (r.tool == "rebay") continue;
+      for (const Row& mine : rows) {
+        if (mine.tool != "rebay" || mine.target != r.target) continue;
+        int worse = -1;  // the first bin where rebay has a smaller fraction at or above
+        for (int b = 1; b < rebay::TetQualityReport::kBins && worse < 0; ++b)
+          if (at_least(mine.best.quality, b) < at_least(r.best.quality, b)) worse = b;
+        if (worse < 0)
+          std::printf("# %.0e: rebay's sigma histogram dominates %s's\n", r.target, r.tool.c_str());
+        else
+          std::printf("# %.0e: rebay's sigma histogram does NOT dominate %s's (sigma >= %.2f: %.3f vs %.3f)\n",
+                      r.target, r.tool.c_str(), 0.30 + 0.05 * worse, at_least(mine.best.quality, worse),
+                      at_least(r.best.quality, worse));
+      }
+    }
     for (const Row& r : rows)
       if (r.tool == "rebay")
         std::printf("# rebay %.0e: min dihedral %.2f deg before sliver removal, %.2f after\n", r.target, r.best.extra,

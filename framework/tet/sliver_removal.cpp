@@ -32,6 +32,12 @@ class Improver {
   }
 
   void smooth(int passes) {
+    if (passes <= 0) return;
+    // sigma of every real tetrahedron, kept up to date as vertices move: the star's current
+    // smallest sigma is then a lookup.
+    sigma_.assign(static_cast<std::size_t>(tet_.num_tets()), 1.0);
+    for (Index t = 0; t < tet_.num_tets(); ++t)
+      if (tet_.is_interior(t)) sigma_[t] = tet_sigma(point(t, 0), point(t, 1), point(t, 2), point(t, 3));
     for (int pass = 0; pass < passes; ++pass)
       for (Index v = 0; v < tet_.num_vertices(); ++v) {
         if (freedom_[v].freedom == Freedom::kFixed || tet_.vert2tet[v] == kNone) continue;
@@ -47,11 +53,14 @@ class Improver {
           }
         if (count == 0) continue;
         const Vec3 x = constrain(v, centroid / count);
-        const double before = star_sigma(v, tet_.points[v]);
-        if (before < 0) continue;
+        double before = 1.0;
+        for (Index t : star_)
+          if (tet_.is_interior(t)) before = std::min(before, sigma_[t]);
         if (star_sigma(v, x) > before) {
           tet_.points[v] = x;
           ++stats_.smoothing_moves;
+          for (Index t : star_)
+            if (tet_.is_interior(t)) sigma_[t] = tet_sigma(point(t, 0), point(t, 1), point(t, 2), point(t, 3));
         }
       }
   }
@@ -321,7 +330,7 @@ class Improver {
   // The smallest dihedral angle over the interior tetrahedra of v's star with v at x, or -1 if a
   // real tetrahedron of the star would not be strictly positive.
   double star_quality(Index v, const Vec3& x) const {
-    double q = 180;
+    double worst_cosine = -1;
     const std::vector<Vec3>& p = tet_.points;
     for (Index t : star_) {
       if (tet_.is_ghost(t)) continue;
@@ -331,9 +340,9 @@ class Improver {
         c[s] = w == v ? &x : &p[w];
       }
       if (orient3d(*c[0], *c[1], *c[2], *c[3]) <= 0) return -1;
-      if (tet_.is_interior(t)) q = std::min(q, tet_min_dihedral(*c[0], *c[1], *c[2], *c[3]));
+      if (tet_.is_interior(t)) worst_cosine = std::max(worst_cosine, tet_min_dihedral_cosine(*c[0], *c[1], *c[2], *c[3]));
     }
-    return q;
+    return std::acos(std::min(worst_cosine, 1.0)) * (180.0 / M_PI);
   }
 
   // The smallest sigma over the interior tetrahedra of v's star with v at x, or -1 if a real
@@ -401,9 +410,11 @@ class Improver {
       const double q = star_quality(v, x);
       if (q > best + 1e-6) best = q, best_x = x;
     };
+    // Good enough (well above the target): no need to search on.
+    const double enough = options_.target_deg + 5.0;
     consider(centroid);
     consider(0.5 * (start + centroid));
-    if (worst != kNone) {
+    if (worst != kNone && best < enough) {
       // Away from the face opposite v in its worst tetrahedron (lifts a sliver's or cap's vertex).
       const int k = tet_.slot_of_vertex(worst, v);
       const int* f = kTetFace[k];
@@ -412,9 +423,9 @@ class Improver {
     }
     // Pattern search from the best point so far.
     double step = 0.15 * length;
-    for (int level = 0; level < 4; ++level, step *= 0.5) {
+    for (int level = 0; level < 4 && best < enough; ++level, step *= 0.5) {
       bool improved = true;
-      for (int iter = 0; iter < 4 && improved; ++iter) {
+      for (int iter = 0; iter < 4 && improved && best < enough; ++iter) {
         improved = false;
         const Vec3 base = best_x;
         for (int a = 0; a < 3; ++a)
@@ -441,6 +452,7 @@ class Improver {
   VertexStars stars_;
   std::vector<Index> star_;
   std::vector<Index> touched_;  // tetrahedra created or moved in this round
+  std::vector<double> sigma_;   // smoothing: sigma per tetrahedron
   std::vector<VertexFreedom> freedom_;
 };
 
