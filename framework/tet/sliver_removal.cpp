@@ -56,7 +56,7 @@ class Improver {
         double before = 1.0;
         for (Index t : star_)
           if (tet_.is_interior(t)) before = std::min(before, sigma_[t]);
-        if (star_sigma(v, x) > before) {
+        if (star_sigma(v, x, before) > before) {
           tet_.points[v] = x;
           ++stats_.smoothing_moves;
           for (Index t : star_)
@@ -346,8 +346,9 @@ class Improver {
   }
 
   // The smallest sigma over the interior tetrahedra of v's star with v at x, or -1 if a real
-  // tetrahedron of the star would not be strictly positive.
-  double star_sigma(Index v, const Vec3& x) const {
+  // tetrahedron of the star would not be strictly positive. Stops at the first value <= floor (the
+  // caller only asks whether the smallest exceeds floor).
+  double star_sigma(Index v, const Vec3& x, double floor) const {
     double q = 1;
     const std::vector<Vec3>& p = tet_.points;
     for (Index t : star_) {
@@ -359,6 +360,7 @@ class Improver {
       }
       if (orient3d(*c[0], *c[1], *c[2], *c[3]) <= 0) return -1;
       if (tet_.is_interior(t)) q = std::min(q, tet_sigma(*c[0], *c[1], *c[2], *c[3]));
+      if (q <= floor) return q;
     }
     return q;
   }
