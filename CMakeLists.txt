@@ -46,6 +46,15 @@ add_subdirectory(solvers)
 add_subdirectory(app)
 include(cmake/rebay_package.cmake)  # install + export: find_package(rebay) for plug-ins
 
+# The example plug-in (examples/custom_estimator_plugin, also built out of tree in a test) built
+# in-tree into build/plugins, where the `plugin` size field looks for bare library names, so
+# cases/custom_estimator runs after the normal build.
+add_library(custom_estimator MODULE examples/custom_estimator_plugin/custom_estimator.cpp)
+target_link_libraries(custom_estimator PRIVATE rebay_plugin_api)
+set_target_properties(custom_estimator PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(rebay custom_estimator)
+
 if(REBAY_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "config/case_config.hpp"
 #include "core/error.hpp"
+#include "io/mesh_formats.hpp"
 #include "io/poly_reader.hpp"
 #include "mesh_case_3d.hpp"
 #include "pipeline/mesh_case.hpp"
@@ -27,7 +28,7 @@ int run_mesh(const MeshArgs& args) {
   const std::filesystem::path input = args.input;
   Domain domain;
   ParamTable size_table("size");
-  std::filesystem::path base_dir, out_dir;
+  std::filesystem::path base_dir, out_dir, source = input;
   MesherOptions options;
   std::vector<std::string> formats{"vtu"};
   bool previews = true;
@@ -44,15 +45,25 @@ int run_mesh(const MeshArgs& args) {
     size_table = config.size;
     if (args.size > 0) size_table = ParamTable("size").set("type", "uniform").set("h", args.size);
     base_dir = config.directory;
+    source = config.file;
     options = config.mesher;
     formats = config.output.formats;
     previews = config.output.previews;
     out_dir = args.output.empty() ? config.output.directory : std::filesystem::path(args.output);
   }
   if (!args.formats.empty()) formats = args.formats;
+  parse_mesh_formats(formats);  // refuse unknown or clashing formats before meshing
   Progress progress("meshing");
   options.progress = [&progress](std::int64_t points) { progress.update(std::to_string(points) + " points"); };
-  const MeshedDomain meshed = mesh_domain(domain, size_table, base_dir, options, args.max_cells);
+  const MeshedDomain meshed = [&] {
+    try {
+      return mesh_domain(domain, size_table, base_dir, options, args.max_cells);
+    } catch (const Error& e) {  // geometry, size field and --max-cells errors name the input file
+      const std::string what = e.what();
+      if (what.find(source.string()) != std::string::npos) throw;
+      throw Error(source.string() + ": " + what);
+    }
+  }();
   progress.finish();
   std::string err = validate(meshed.mesh.tri);
   REBAY_CHECK(err.empty(), "internal: the mesh failed validation: " << err);
@@ -70,7 +81,7 @@ void register_mesh(CLI::App& app, Commands& commands) {
   sub->add_option("-o,--output", args->output, "output directory (default: CASE_DIR/output)");
   sub->add_option("--size", args->size, "uniform target edge length h (required for .poly input)");
   sub->add_option("--max-cells", args->max_cells, "refuse size fields that predict more cells (default 5e7)");
-  sub->add_option("--format", args->formats, "output formats: vtu, su2, msh (default: the case's output.formats)");
+  sub->add_option("--format", args->formats, "output formats: vtu, su2, msh, msh-binary, msh22 (default: the case's output.formats)");
   commands.add(sub, [args] { return run_mesh(*args); });
 }
 

@@ -7,6 +7,7 @@
 #include "config/case_sections.hpp"
 #include "config/toml_params.hpp"
 #include "core/error.hpp"
+#include "io/mesh_formats.hpp"
 #include "io/poly_reader.hpp"
 #include "io/selig_reader.hpp"
 
@@ -172,7 +173,7 @@ MesherOptions build_mesher(const ParamTable& m) {
 const std::vector<ParamSpec>& output_specs() {
   static const std::vector<ParamSpec> specs = {
       S::with_default("directory", std::string("output"), "output directory, relative to the case"),
-      S::optional_param("formats", T::StringList, "vtu, su2, msh"),
+      S::optional_param("formats", T::StringList, "vtu, su2, msh (Gmsh 4.1 ASCII), msh-binary, msh22"),
       S::with_default("previews", true, "PNG previews"),
       S::optional_param("fields", T::StringList, "solution point arrays to write"),
       S::with_default("preview_field", std::string("mach"), "the colour map of solution previews"),
@@ -188,8 +189,11 @@ OutputOptions build_output(const ParamTable& o, const std::filesystem::path& cas
   out.directory = dir.is_absolute() ? dir : case_dir / dir;
   if (o.contains("formats")) {
     out.formats = o.get_strings("formats");
-    for (const std::string& f : out.formats)
-      if (f != "vtu" && f != "su2" && f != "msh") o.fail("formats", "unknown format '" + f + "'; allowed: vtu, su2, msh");
+    try {
+      parse_mesh_formats(out.formats);
+    } catch (const Error& e) {
+      o.fail("formats", e.what());
+    }
   }
   out.previews = o.get_bool("previews", true);
   if (o.contains("fields")) {

@@ -33,6 +33,18 @@ void write_any(const std::filesystem::path& path, const Mesh& mesh, const MeshFi
   }
 }
 
+template <class Mesh>
+std::vector<std::filesystem::path> write_files(const std::filesystem::path& dir, const std::string& stem,
+                                               const Mesh& mesh, const MeshFields& fields,
+                                               const std::vector<MeshFormat>& formats) {
+  std::vector<std::filesystem::path> paths;
+  for (MeshFormat format : formats) {
+    paths.push_back(dir / (stem + mesh_format_extension(format)));
+    write_any(paths.back(), mesh, fields, format);
+  }
+  return paths;
+}
+
 }  // namespace
 
 MeshFormat parse_mesh_format(std::string_view name) {
@@ -74,6 +86,35 @@ std::string mesh_format_name(MeshFormat format) {
     case MeshFormat::Gmsh22: return "msh22";
   }
   return "";
+}
+
+std::vector<MeshFormat> parse_mesh_formats(const std::vector<std::string>& names) {
+  std::vector<MeshFormat> formats;
+  std::vector<std::string> given;
+  for (const std::string& name : names) {
+    const MeshFormat format = parse_mesh_format(name);
+    bool repeated = false;
+    for (std::size_t i = 0; i < formats.size(); ++i) {
+      if (formats[i] == format) repeated = true;
+      else if (mesh_format_extension(formats[i]) == mesh_format_extension(format))
+        REBAY_FAIL("the formats '" << given[i] << "' and '" << name << "' would both write a "
+                                   << mesh_format_extension(format) << " file; choose one");
+    }
+    if (!repeated) formats.push_back(format), given.push_back(name);
+  }
+  return formats;
+}
+
+std::vector<std::filesystem::path> write_mesh_files(const std::filesystem::path& dir, const std::string& stem,
+                                                    const Mesh2& mesh, const MeshFields& fields,
+                                                    const std::vector<MeshFormat>& formats) {
+  return write_files(dir, stem, mesh, fields, formats);
+}
+
+std::vector<std::filesystem::path> write_mesh_files(const std::filesystem::path& dir, const std::string& stem,
+                                                    const Mesh3& mesh, const MeshFields& fields,
+                                                    const std::vector<MeshFormat>& formats) {
+  return write_files(dir, stem, mesh, fields, formats);
 }
 
 void write_mesh(const std::filesystem::path& path, const Mesh2& mesh, const MeshFields& fields,

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mesh/mesh2.hpp"
 #include "mesh/mesh3.hpp"
@@ -46,6 +47,18 @@ void write_mesh(const std::filesystem::path& path, const MeshData& data,
 
 // Reads a 2D or 3D mesh (by extension), with markers and whatever fields the format carries.
 MeshData read_mesh(const std::filesystem::path& path);
+
+// The formats of a list of names (parse_mesh_format), each once; an Error if two of them would write
+// files with the same extension (msh and msh-binary, say), naming both.
+std::vector<MeshFormat> parse_mesh_formats(const std::vector<std::string>& names);
+
+// Writes DIR/STEM.<extension> for every format of `formats` (VTU with `fields`); returns the paths.
+std::vector<std::filesystem::path> write_mesh_files(const std::filesystem::path& dir, const std::string& stem,
+                                                    const Mesh2& mesh, const MeshFields& fields,
+                                                    const std::vector<MeshFormat>& formats);
+std::vector<std::filesystem::path> write_mesh_files(const std::filesystem::path& dir, const std::string& stem,
+                                                    const Mesh3& mesh, const MeshFields& fields,
+                                                    const std::vector<MeshFormat>& formats);
 
 // read_mesh(in) then write_mesh(out, ..., format); markers and (where both formats carry them)
 // fields are kept.

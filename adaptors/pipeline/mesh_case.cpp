@@ -71,14 +71,7 @@ void write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain
   std::vector<double> h(meshed.mesh2.points.size());
   for (std::size_t i = 0; i < h.size(); ++i) h[i] = meshed.size->size(meshed.mesh2.points[i]);
   fields.point_fields.push_back(Field::scalar("h", std::move(h)));
-  for (const std::string& format : formats) {
-    const std::filesystem::path path = out_dir / ("mesh." + format);
-    if (format == "vtu") {
-      write_vtu(path, meshed.mesh2, fields);
-    } else {
-      write_mesh(path, meshed.mesh2, fields);
-    }
-  }
+  write_mesh_files(out_dir, "mesh", meshed.mesh2, fields, parse_mesh_formats(formats));
   if (previews) {
     PreviewOptions preview;
     preview.title = std::to_string(meshed.mesh2.num_triangles()) + " triangles";

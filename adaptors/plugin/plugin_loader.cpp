@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "core/error.hpp"
 #include "plugin/include/rebay/plugin_api.hpp"
@@ -81,13 +82,44 @@ std::vector<std::string> load_size_field_plugin(SizeFieldRegistry& registry,
   return names;
 }
 
+std::vector<std::filesystem::path> plugin_search_path(const std::filesystem::path& file,
+                                                      const SizeFieldContext& context) {
+  std::vector<std::filesystem::path> tried{context.resolve(file)};
+  if (file.has_parent_path()) return tried;  // a path is taken as given
+  if (const char* env = std::getenv("REBAY_PLUGIN_PATH")) {
+    std::string_view list(env);
+    while (!list.empty()) {
+      const std::size_t colon = list.find(':');
+      const std::string_view dir = list.substr(0, colon);
+      if (!dir.empty()) tried.push_back(std::filesystem::path(dir) / file);
+      list = colon == std::string_view::npos ? std::string_view() : list.substr(colon + 1);
+    }
+  }
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) tried.push_back(exe.parent_path() / "plugins" / file);
+  return tried;
+}
+
 namespace {
 
 SizeFieldPtr make_plugin_field(const ParamTable& p, const SizeFieldContext& context,
                                const SizeFieldRegistry&) {
   SizeFieldRegistry local;
-  const std::vector<std::string> names =
-      load_size_field_plugin(local, context.resolve(p.get_string("file")), &p, "file");
+  const std::vector<std::filesystem::path> candidates = plugin_search_path(p.get_string("file"), context);
+  std::filesystem::path library = candidates.front();
+  for (const std::filesystem::path& candidate : candidates)
+    if (std::filesystem::exists(candidate)) {
+      library = candidate;
+      break;
+    }
+  if (!std::filesystem::exists(library) && candidates.size() > 1) {
+    std::string list;
+    for (const std::filesystem::path& c : candidates) list += (list.empty() ? "" : ", ") + c.string();
+    p.fail("file", "cannot find the plug-in '" + p.get_string("file") + "' (tried " + list +
+                       "); give its path relative to the case directory or add its folder to REBAY_PLUGIN_PATH");
+  }
+  const std::vector<std::string> names = load_size_field_plugin(local, library, &p, "file");
   std::string chosen;
   if (p.contains("provider")) {
     chosen = p.get_string("provider");

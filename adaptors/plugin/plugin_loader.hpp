@@ -22,6 +22,13 @@ std::vector<std::string> load_size_field_plugin(SizeFieldRegistry& registry,
                                                 const ParamTable* where = nullptr,
                                                 std::string_view key = "");
 
+// Where the `plugin` provider looks for `file`: relative to the case directory; and, for a bare
+// file name (no folder), also in each folder of the environment variable REBAY_PLUGIN_PATH
+// (colon-separated) and in the `plugins` folder next to the rebay program (build/plugins holds the
+// example plug-in). The first that exists is loaded.
+std::vector<std::filesystem::path> plugin_search_path(const std::filesystem::path& file,
+                                                      const SizeFieldContext& context);
+
 // The `plugin` provider: type = "plugin", file = "<library>", provider = "<name>" (optional when
 // the library registers exactly one), params = { <that provider's keys> }.
 void register_plugin_size_field(SizeFieldRegistry& registry);
