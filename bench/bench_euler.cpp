@@ -1,8 +1,12 @@
-// Euler solver speed on the NACA 0012 transonic case (Mach 0.8, 1.25 degrees) on generated O-grids
-// of about 2e4 and 1e5 points: seconds per iteration, iterations and seconds to a 1e-6 drop of the
-// density residual, edge-flux evaluations per second, and the aerodynamic figures.
-//   build/bench/bench_euler [threads] [sizes: small|large|both]
-// Wall and process CPU times are both printed: on a shared machine the wall time includes waiting.
+// Euler solver speed on the NACA 0012 transonic case (Mach 0.8, 1.25 degrees) at about 2e4 and 1e5
+// points: seconds per iteration, iterations and seconds to a 1e-6 drop of the density residual,
+// edge-flux evaluations per second, and the aerodynamic figures.
+//   build/bench/bench_euler [threads] [sizes: small|large|both] [meshes: rebay|ogrid|both]
+// rebay: meshes from rebay's own generator in the 50-chord far-field circle of cases/naca0012
+// (h = min(6, h0 + growth d): h0 0.0025, growth 0.08 -> 2.0e4 points; 0.001, 0.035 -> 1.08e5), free
+// stream on the far field as the case. ogrid: generated O-grids to 40 chords (256 x 80, 512 x 196)
+// with the far-field vortex. Wall and process CPU times are both printed: on a shared machine the
+// wall time includes waiting.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +18,7 @@
 #include <vector>
 
 #include "euler2d/euler_solver.hpp"
+#include "euler2d/renumbering.hpp"
 #include "test_meshes.hpp"
 
 using namespace rebay;
@@ -43,15 +48,16 @@ double upper_shock(const Mesh2& mesh, const FlowFields& f, double cp_star) {
   return x;
 }
 
-void run(int n_around, int n_normal, int threads) {
-  const Mesh2 mesh = testing::naca0012_ogrid(n_around, n_normal, 40.0);
+void run(const char* label, const Mesh2& input, bool vortex, int threads, bool rcm) {
+  const Mesh2 mesh = rcm ? renumber_vertices(input, reverse_cuthill_mckee(input)) : input;
+  std::printf("(%s: vertex bandwidth %d%s)\n", label, vertex_bandwidth(mesh), rcm ? " after RCM" : "");
   EulerOptions o;
   o.mach = 0.8;
   o.alpha_deg = 1.25;
   o.threads = threads;
   o.max_iterations = 1000;
   o.tolerance_orders = 6.0;
-  o.far_field_vortex = true;
+  o.far_field_vortex = vortex;
   EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
   const double t_setup = now();
   solver.setup(mesh);
@@ -73,8 +79,8 @@ void run(int n_around, int n_normal, int threads) {
   const double g = o.gamma, m2 = o.mach * o.mach;
   const double cp_star = 2.0 / (g * m2) * (std::pow((2.0 + (g - 1.0) * m2) / (g + 1.0), g / (g - 1.0)) - 1.0);
   const double x_shock = upper_shock(mesh, solver.fields(), cp_star);
-  std::printf("%8d %8d %7d | %9.4f %9.4f | %6d %5.2f %8.2f %8.2f | %9.3g | %7.4f %8.5f %7.4f %6.3f | %s\n",
-              mesh.num_points(), solver.dual().num_edges(), solver.options().threads == 0 ? 0 : threads,
+  std::printf("%-6s %8d %8d %7d | %9.4f %9.4f | %6d %5.2f %8.2f %8.2f | %9.3g | %7.4f %8.5f %7.4f %6.3f | %s\n",
+              label, mesh.num_points(), solver.dual().num_edges(), solver.options().threads == 0 ? 0 : threads,
               wall / r.iterations, cpu_s / r.iterations, r.iterations, r.orders, wall, cpu_s, edges / residual_s,
               c.cl, c.cd, c.cm, x_shock, r.stop_reason.c_str());
   std::fflush(stdout);
@@ -86,12 +92,21 @@ void run(int n_around, int n_normal, int threads) {
 int main(int argc, char** argv) {
   const int threads = argc > 1 ? std::atoi(argv[1]) : 0;
   const std::string sizes = argc > 2 ? argv[2] : "both";
-  std::printf("NACA 0012, Mach 0.8, alpha 1.25 deg, O-grid to 40 chords with the far-field vortex; implicit Roe, MUSCL + "
-              "Venkatakrishnan-Wang; threads %d (0 = all)\n", threads);
-  std::printf("%8s %8s %7s | %9s %9s | %6s %5s %8s %8s | %9s | %7s %8s %7s %6s |\n", "points", "edges",
+  const std::string meshes = argc > 3 ? argv[3] : "rebay";
+  const bool rcm = argc > 4 ? std::string(argv[4]) == "rcm" : false;
+  std::printf("NACA 0012, Mach 0.8, alpha 1.25 deg; implicit Roe, MUSCL + Venkatakrishnan-Wang; threads %d (0 = all)\n",
+              threads);
+  std::printf("%-6s %8s %8s %7s | %9s %9s | %6s %5s %8s %8s | %9s | %7s %8s %7s %6s |\n", "mesh", "points", "edges",
               "threads", "s/it wall", "s/it cpu", "iters", "drop", "s wall", "s cpu", "edge F/s", "CL", "CD",
               "CM", "x_shk");
-  if (sizes != "large") run(256, 80, threads);
-  if (sizes != "small") run(512, 196, threads);
+  const bool rebay = meshes != "ogrid", ogrid = meshes != "rebay";
+  if (sizes != "large") {
+    if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.0025, 0.08), false, threads, rcm);
+    if (ogrid) run("ogrid", testing::naca0012_ogrid(256, 80, 40.0), true, threads, rcm);
+  }
+  if (sizes != "small") {
+    if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.001, 0.035), false, threads, rcm);
+    if (ogrid) run("ogrid", testing::naca0012_ogrid(512, 196, 40.0), true, threads, rcm);
+  }
   return 0;
 }

@@ -1,6 +1,7 @@
-// NACA 0012 at Mach 0.8 and 1.25 degrees (AGARD AR-211 case) on a coarse generated O-grid
-// (128 x 48 points): lift, drag and the upper-surface shock within the acceptance bands of the fixed
-// mesh case. The acceptance figure itself (1e4..3e4 points) is measured by bench/bench_euler.cpp.
+// NACA 0012 at Mach 0.8 and 1.25 degrees (AGARD AR-211 case): lift, drag and the upper-surface
+// shock within the acceptance bands of issue 5, on a coarse generated O-grid (128 x 48 points) and
+// on the fixed-mesh acceptance case: about 1.1e4 points made by rebay's own mesher in the 50-chord
+// far-field circle of cases/naca0012.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,6 +66,42 @@ TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
   EXPECT_LT(x_lower, x_upper);
   // The history carries CL per iteration; the last one is the reported value.
   EXPECT_NEAR(solver.history().back().cl, c.cl, 1e-3);
+}
+
+// The acceptance case of issue 5: a fixed mesh of 1e4..3e4 points from rebay::generate_mesh
+// (h = min(6, 0.004 + 0.1 d) from the airfoil), the case's solver settings (Roe, MUSCL +
+// Venkatakrishnan-Wang, implicit, free stream imposed on the far-field circle of 50 chords).
+TEST(EulerAirfoil, Naca0012TransonicOnARebayMesh) {
+  const Mesh2 mesh = testing::naca0012_rebay_mesh(0.004, 0.1);
+  ASSERT_GE(mesh.num_points(), 10000);
+  ASSERT_LE(mesh.num_points(), 30000);
+  EulerOptions o;
+  o.mach = 0.8;
+  o.alpha_deg = 1.25;
+  o.max_iterations = 300;
+  o.tolerance_orders = 4.0;  // CL, CD and the shock are settled to 1e-4 by then
+  EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
+  solver.setup(mesh);
+  solver.initialise_free_stream();
+  const SolveReport r = solver.solve();
+  const AeroCoefficients c = solver.coefficients();
+  const double g = o.gamma, m2 = o.mach * o.mach;
+  const double cp_star = 2.0 / (g * m2) * (std::pow((2.0 + (g - 1.0) * m2) / (g + 1.0), g / (g - 1.0)) - 1.0);
+  const FlowFields f = solver.fields();
+  const double x_upper = shock_position(mesh, f.pressure_coefficient, true, cp_star);
+  const double x_lower = shock_position(mesh, f.pressure_coefficient, false, cp_star);
+  std::printf("[naca0012 M 0.8 a 1.25, rebay mesh, %d points] %d iterations, %.1f orders, %.2f s: CL %.4f "
+              "CD %.5f CM %.4f, shock x/c upper %.3f lower %.3f\n",
+              mesh.num_points(), r.iterations, r.orders, r.seconds, c.cl, c.cd, c.cm, x_upper, x_lower);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_GT(c.cl, 0.33);
+  EXPECT_LT(c.cl, 0.38);
+  EXPECT_GT(c.cd, 0.019);
+  EXPECT_LT(c.cd, 0.027);
+  EXPECT_GT(x_upper, 0.62);
+  EXPECT_LT(x_upper, 0.65);
+  EXPECT_GT(x_lower, 0.25);
+  EXPECT_LT(x_lower, x_upper);
 }
 
 }  // namespace

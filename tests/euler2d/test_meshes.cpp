@@ -8,7 +8,10 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/params.hpp"
 #include "geometry/predicates.hpp"
+#include "mesh/domain.hpp"
+#include "pipeline/mesh_case.hpp"
 
 namespace rebay::euler2d::testing {
 
@@ -261,6 +264,19 @@ Mesh2 naca0012_ogrid(int n_around, int n_normal, double radius) {
     const int k = static_cast<int>(std::lround(t * (n_normal - 1)));
     return all[static_cast<std::size_t>(k) * n + i];
   });
+}
+
+Mesh2 naca0012_rebay_mesh(double h0, double growth, double hmax) {
+  Domain d;
+  d.loops.push_back(make_circle("farfield", Vec2(0.5, 0.0), 50.0));
+  d.loops.push_back(make_naca4("airfoil", "0012", 1.0, Vec2(0.0, 0.0), 0.0));
+  ParamTable size("size");
+  size.set("type", "distance")
+      .set("boundaries", std::vector<std::string>{"airfoil"})
+      .set("h0", h0)
+      .set("growth", growth)
+      .set("hmax", hmax);
+  return mesh_domain(d, size, ".", MesherOptions{}, 5e7).mesh2;
 }
 
 }  // namespace rebay::euler2d::testing

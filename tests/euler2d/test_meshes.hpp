@@ -45,6 +45,12 @@ Mesh2 bump_mesh(int ni, int nj, double jitter, unsigned seed);
 // smoothed normals with geometric growth to about `radius` chords. Markers "airfoil", "farfield".
 Mesh2 naca0012_ogrid(int n_around, int n_normal, double radius);
 
+// NACA 0012 (closed trailing edge, chord 1 from (0, 0) to (1, 0)) in a far-field circle of radius
+// 50 about (0.5, 0), as cases/naca0012 describes it, meshed by rebay's own generator
+// (rebay::generate_mesh, method 2) with the distance size field h = min(hmax, h0 + growth d) from
+// the airfoil. Markers "farfield", "airfoil". h0 0.004, growth 0.1 give about 1.1e4 points.
+Mesh2 naca0012_rebay_mesh(double h0, double growth, double hmax = 6.0);
+
 // NACA 0012 half thickness at x in [0, 1] (closed trailing edge coefficient 0.1036).
 double naca0012_half_thickness(double x);
 
