@@ -43,13 +43,15 @@ struct Star {
   std::vector<std::uint8_t> constrained;
 };
 
-bool gather_star(const Triangulation& tri, Index v, Star& star) {
+// Triangle i of the star is (v, ring[i], ring[i+1]). With allow_exterior, exterior (but not ghost)
+// triangles belong to the star too: the star of a boundary vertex.
+bool gather_star(const Triangulation& tri, Index v, Star& star, bool allow_exterior = false) {
   star.ring.clear(), star.outside.clear(), star.outside_slot.clear(), star.constrained.clear(), star.triangles.clear();
   // Walk counter-clockwise: from (v, a, b) to the triangle across edge (v, b) (the edge opposite a).
   const Index start = tri.vert2tri[v];
   Index t = start;
   do {
-    if (!interior(tri, t)) return false;
+    if (allow_exterior ? !tri.is_real(t) : !interior(tri, t)) return false;
     const int k = tri.slot_of_vertex(t, v);
     star.triangles.push_back(t);
     star.ring.push_back(tri.vertex(t, next3(k)));
@@ -63,16 +65,11 @@ bool gather_star(const Triangulation& tri, Index v, Star& star) {
   return star.ring.size() >= 3;
 }
 
-// Retriangulates the star polygon of v by Delaunay ears (an ear whose circumcircle holds no other
-// polygon vertex; one always exists in the star-shaped hole of a Delaunay vertex removal) and
-// replaces the star. Returns false (nothing changed) if no valid ear sequence is found.
-bool remove_vertex(Triangulation& tri, Index v, Star& star) {
-  if (!gather_star(tri, v, star)) return false;
-  const std::size_t d = star.ring.size();
-  // Polygon as a list of positions into ring; each ear produces a triangle of ring indices.
-  std::vector<std::size_t> poly(d);
-  for (std::size_t i = 0; i < d; ++i) poly[i] = i;
-  std::vector<std::array<std::size_t, 3>> ears;
+// Clips `poly` (ring positions, CCW) into Delaunay ears (an ear whose circumcircle holds no other
+// polygon vertex; one always exists in the star-shaped hole of a Delaunay vertex removal) appended
+// to `ears`. Returns false if no valid ear sequence is found.
+bool clip_ears(const Triangulation& tri, const Star& star, std::vector<std::size_t> poly,
+               std::vector<std::array<std::size_t, 3>>& ears) {
   while (poly.size() > 3) {
     bool found = false;
     for (std::size_t i = 0; i < poly.size() && !found; ++i) {
@@ -97,6 +94,33 @@ bool remove_vertex(Triangulation& tri, Index v, Star& star) {
   if (orient2d(tri.points[star.ring[poly[0]]], tri.points[star.ring[poly[1]]], tri.points[star.ring[poly[2]]]) <= 0)
     return false;
   ears.push_back({poly[0], poly[1], poly[2]});
+  return true;
+}
+
+// Removes v (its star in `star`, from gather_star) and retriangulates the hole by Delaunay ears.
+// chord = 0: an interior vertex, the whole star polygon. chord = j > 0: a boundary vertex with
+// ring[0] = y and ring[j] = x for its boundary edges x -> v -> y; the hole is split by the new
+// boundary edge x -> y into the domain side (ring 0..j) and the exterior side (ring j..d-1, 0), each
+// triangulated on its own, and x -> y is constrained. Returns false (nothing changed) on failure.
+bool remove_vertex(Triangulation& tri, Index v, Star& star, std::size_t chord = 0) {
+  const std::size_t d = star.ring.size();
+  std::vector<std::array<std::size_t, 3>> ears;
+  std::size_t exterior_from = d;  // ears[k] with k >= exterior_from are exterior
+  if (chord == 0) {
+    std::vector<std::size_t> poly(d);
+    for (std::size_t i = 0; i < d; ++i) poly[i] = i;
+    if (!clip_ears(tri, star, std::move(poly), ears)) return false;
+  } else {
+    std::vector<std::size_t> inner, outer;
+    for (std::size_t i = 0; i <= chord; ++i) inner.push_back(i);
+    for (std::size_t i = chord; i < d; ++i) outer.push_back(i);
+    outer.push_back(0);
+    // A side of a single star triangle has no ear: the chord is then that triangle's far edge.
+    if (inner.size() >= 3 && !clip_ears(tri, star, std::move(inner), ears)) return false;
+    exterior_from = ears.size();
+    if (outer.size() >= 3 && !clip_ears(tri, star, std::move(outer), ears)) return false;
+  }
+  auto is_chord = [&](std::size_t p, std::size_t q) { return chord > 0 && ((p == chord && q == 0) || (p == 0 && q == chord)); };
   // d - 2 new triangles in the first star slots; the last two slots are freed.
   const std::size_t m = ears.size();
   std::vector<Index> slot(m);
@@ -110,8 +134,9 @@ bool remove_vertex(Triangulation& tri, Index v, Star& star) {
       const std::size_t p = ear[next3(k)], q = ear[prev3(k)];  // edge opposite ear[k], from p to q
       if ((p + 1) % d == q) {
         nbr[k] = star.outside[p];
-        if (star.constrained[p]) flags = static_cast<std::uint8_t>(flags | kConstrainedEdgeFlag[k]);
+        if (star.constrained[p] || is_chord(p, q)) flags = static_cast<std::uint8_t>(flags | kConstrainedEdgeFlag[k]);
       } else {
+        if (is_chord(p, q)) flags = static_cast<std::uint8_t>(flags | kConstrainedEdgeFlag[k]);
         nbr[k] = kNone;
         for (std::size_t f = 0; f < m && nbr[k] == kNone; ++f) {
           if (f == e) continue;
@@ -122,10 +147,14 @@ bool remove_vertex(Triangulation& tri, Index v, Star& star) {
       }
     }
     tri.set_triangle(slot[e], star.ring[ear[0]], star.ring[ear[1]], star.ring[ear[2]], nbr[0], nbr[1], nbr[2]);
+    if (e >= exterior_from) flags = static_cast<std::uint8_t>(flags | kExteriorFlag);
     tri.tri2flags[slot[e]] = flags;
     for (int k = 0; k < 3; ++k) {
       const std::size_t p = ear[next3(k)], q = ear[prev3(k)];
-      if ((p + 1) % d == q) tri.tri2tri[3 * star.outside[p] + star.outside_slot[p]] = slot[e];
+      if ((p + 1) % d == q) {
+        tri.tri2tri[3 * star.outside[p] + star.outside_slot[p]] = slot[e];
+        if (is_chord(p, q)) tri.tri2flags[star.outside[p]] |= kConstrainedEdgeFlag[star.outside_slot[p]];
+      }
       tri.vert2tri[star.ring[ear[k]]] = slot[e];
     }
   }
@@ -162,9 +191,122 @@ std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions
   return count;
 }
 
+// ---- 1b. coarsening on the boundary: a vertex is removed along its curve ----
+
+// A boundary vertex v between the edges x -> v -> y of one curve piece (not a piece end or corner)
+// whose two boundary edges are shorter than h / coarsen_factor is removed; x -> y becomes the boundary edge
+// (its curve parameters s_x, s_y). Conditions that keep the two halves of the hole simple: the
+// domain-side ring vertices lie strictly left of x -> y, the exterior-side ones strictly right, and
+// no ghost triangle in the star (vertices on the convex hull, such as a
+// convex outer boundary, stay). The merged edge must not be long enough to be split again.
+std::int64_t coarsen_boundary(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
+                              std::vector<std::uint8_t>& removed, std::vector<std::uint8_t>& touched) {
+  Triangulation& tri = mesh.tri;
+  BoundaryMesh& bm = mesh.boundary;
+  std::int64_t count = 0;
+  Star star;
+  std::vector<std::uint8_t> blocked, dead_edge;
+  std::vector<Index> in_edge, out_edge;
+  for (int sweep = 0; sweep < options.coarsen_sweeps; ++sweep) {
+    blocked.assign(tri.points.size(), 0);
+    in_edge.assign(tri.points.size(), kNone);
+    out_edge.assign(tri.points.size(), kNone);
+    dead_edge.assign(bm.edges.size(), 0);
+    for (std::size_t e = 0; e < bm.edges.size(); ++e) {
+      out_edge[bm.edges[e].a] = static_cast<Index>(e);
+      in_edge[bm.edges[e].b] = static_cast<Index>(e);
+    }
+    std::int64_t this_sweep = 0;
+    for (Index v = 0; v < tri.num_vertices(); ++v) {
+      if (!mesh.vert_on_boundary[v] || removed[v] || blocked[v] || tri.vert2tri[v] == kNone) continue;
+      const Index ei = in_edge[v], eo = out_edge[v];
+      if (ei == kNone || eo == kNone || dead_edge[ei] || dead_edge[eo]) continue;
+      const BoundaryEdge a = bm.edges[ei], b = bm.edges[eo];
+      if (a.piece != b.piece || a.s_b != b.s_a || a.a == b.b) continue;
+      const Index x = a.a, y = b.b;
+      if (blocked[x] || blocked[y]) continue;
+      const double limit = size.size(tri.points[v]) / options.coarsen_factor;
+      if ((tri.points[x] - tri.points[v]).norm() >= limit || (tri.points[y] - tri.points[v]).norm() >= limit) continue;
+      const double s_mid = 0.5 * (a.s_a + b.s_b);
+      const double h_merged = std::min({size.size(tri.points[x]), size.size(bm.pieces[a.piece].eval(s_mid)),
+                                        size.size(tri.points[y])});
+      if ((tri.points[y] - tri.points[x]).norm() > 0.95 * options.split_factor * h_merged) continue;
+      if (!gather_star(tri, v, star, true)) continue;
+      // Rotate the star so that ring[0] = y; then ring[j] = x.
+      const auto it = std::find(star.ring.begin(), star.ring.end(), y);
+      if (it == star.ring.end()) continue;
+      const auto shift = it - star.ring.begin();
+      std::rotate(star.ring.begin(), it, star.ring.end());
+      std::rotate(star.outside.begin(), star.outside.begin() + shift, star.outside.end());
+      std::rotate(star.outside_slot.begin(), star.outside_slot.begin() + shift, star.outside_slot.end());
+      std::rotate(star.constrained.begin(), star.constrained.begin() + shift, star.constrained.end());
+      std::rotate(star.triangles.begin(), star.triangles.begin() + shift, star.triangles.end());
+      const std::size_t d = star.ring.size();
+      const std::size_t j = static_cast<std::size_t>(std::find(star.ring.begin(), star.ring.end(), x) - star.ring.begin());
+      bool ok = true;
+      for (std::size_t i = 0; i < d && ok; ++i) {
+        const bool inner = i < j;  // triangle i = (v, ring[i], ring[i+1]) lies in the domain
+        ok = tri.is_exterior(star.triangles[i]) != inner;
+        if (ok && i != 0 && i != j) {
+          const int side = orient2d(tri.points[x], tri.points[y], tri.points[star.ring[i]]);
+          ok = inner ? side > 0 : side < 0;
+        }
+      }
+      if (!ok) continue;
+      const std::vector<Index> ring = star.ring;
+      if (!remove_vertex(tri, v, star, j)) continue;
+      removed[v] = 1;
+      bm.edges[ei] = {x, y, a.piece, a.s_a, b.s_b};
+      dead_edge[eo] = 1;
+      in_edge[y] = ei;
+      ++this_sweep;
+      for (Index u : ring) blocked[u] = 1, touched[u] = 1;
+    }
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < bm.edges.size(); ++e)
+      if (!dead_edge[e]) bm.edges[kept++] = bm.edges[e];
+    bm.edges.resize(kept);
+    count += this_sweep;
+    if (this_sweep == 0) break;
+  }
+  return count;
+}
+
 // ---- 2. boundary edges too long for the new size are split on their curve ----
 
-std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options) {
+// Interior vertices encroaching on a boundary edge a -> b (inside its diametral circle, seen as the
+// vertex opposite the edge) are removed. Left in place, the triangle on the edge is obtuse with its
+// circumcentre outside the domain; if the new size makes it active, section 6.2 puts the point
+// close to the edge, and the resumed front runs into a cascade of ever thinner triangles. (A mesh
+// made from scratch has no such triangles: the front built them at the size of the boundary.)
+std::int64_t unencroach(PlanarMesh& mesh, const BoundaryEdge& e, std::vector<std::uint8_t>& removed,
+                        std::vector<std::uint8_t>& touched) {
+  Triangulation& tri = mesh.tri;
+  const Vec2 pa = tri.points[e.a], pb = tri.points[e.b];
+  Star star;
+  std::int64_t count = 0;
+  for (int guard = 0; guard < 32; ++guard) {
+    int slot = 0;
+    const Index t = find_directed_edge(tri, e.a, e.b, slot);
+    if (t == kNone) break;
+    const Index p = tri.vertex(t, slot);
+    const Vec2 q = tri.points[p];
+    if (mesh.vert_on_boundary[p] || (pa - q).dot(pb - q) >= 0.0) break;
+    if (!gather_star(tri, p, star)) break;
+    const std::vector<Index> ring = star.ring;
+    if (!remove_vertex(tri, p, star)) break;
+    removed[p] = 1;
+    ++count;
+    for (Index u : ring) touched[u] = 1;
+  }
+  return count;
+}
+
+// Edges longer than split_factor times the smallest size at their ends and middle are split at the
+// curve point of their middle parameter. split_factor must stay below 2 / sqrt(3): a longer front
+// edge than twice the prescribed circumradius cannot get its triangle.
+std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
+                            std::vector<std::uint8_t>& removed, std::vector<std::uint8_t>& touched) {
   Triangulation& tri = mesh.tri;
   BoundaryMesh& bm = mesh.boundary;
   BowyerWatson inserter(tri);
@@ -178,21 +320,32 @@ std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const Adapt
     const BoundaryEdge e = bm.edges[ei];
     const Vec2 pa = tri.points[e.a], pb = tri.points[e.b];
     const double s = 0.5 * (e.s_a + e.s_b);
-    const Vec2 x = bm.pieces[e.piece].eval(s);
-    if ((pb - pa).norm() <= options.split_factor * size.size(x)) continue;
+    const Vec2 x_curve = bm.pieces[e.piece].eval(s);
+    const double h = std::min({size.size(pa), size.size(x_curve), size.size(pb)});
+    if ((pb - pa).norm() <= options.split_factor * h) continue;
     int slot = 0;
+    unencroach(mesh, e, removed, touched);
     const Index inside = find_directed_edge(tri, e.a, e.b, slot);
     if (inside == kNone) continue;
     const Index outside = tri.neighbour(inside, slot);
     inserter.set_crossable_edge(e.a, e.b);
     const Index v = tri.num_vertices();
-    tri.points.push_back(x);
-    bool ok = x != pa && x != pb && inserter.find_cavity(x, inside, CavityRule::kStopAtConstraints);
-    if (ok) {
+    tri.points.push_back(x_curve);
+    auto cavity_ok = [&](const Vec2& x) {
+      tri.points.back() = x;
+      if (x == pa || x == pb || !inserter.find_cavity(x, inside, CavityRule::kStopAtConstraints)) return false;
       const auto cavity = inserter.deleted_triangles();
-      ok = std::find(cavity.begin(), cavity.end(), inside) != cavity.end() &&
-           std::find(cavity.begin(), cavity.end(), outside) != cavity.end();
-    }
+      return std::find(cavity.begin(), cavity.end(), inside) != cavity.end() &&
+             std::find(cavity.begin(), cavity.end(), outside) != cavity.end();
+    };
+    bool ok = cavity_ok(x_curve);
+    // On a straight piece the exterior triangle beyond the edge is flat (its circumcircle reaches the
+    // domain side by less than the rounding of the curve point): the point moves outward by a few
+    // ulps of the edge length, which keeps the boundary straight to 1e-12.
+    const Vec2 out(pb.y() - pa.y(), pa.x() - pb.x());
+    for (double eps = 1e-15; !ok && orient2d(pa, pb, x_curve) >= 0 && eps < 1e-12; eps *= 8.0)
+      ok = cavity_ok(x_curve + eps * out);
+    const Vec2 x = tri.points.back();
     inserter.set_crossable_edge(kNone, kNone);
     if (!ok) {
       tri.points.pop_back();
@@ -234,8 +387,11 @@ AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOption
   const Index old_vertices = tri.num_vertices();
   std::vector<std::uint8_t> removed(tri.points.size(), 0), touched(tri.points.size(), 0);
 
+  if (options.coarsen_boundary) stats.boundary_removed = coarsen_boundary(mesh, size, options, removed, touched);
   stats.removed = coarsen(mesh, size, options, removed, touched);
-  stats.boundary_splits = split_boundary(mesh, size, options);
+  stats.boundary_splits = split_boundary(mesh, size, options, removed, touched);
+  for (std::size_t e = 0; e < mesh.boundary.edges.size(); ++e)
+    stats.removed += unencroach(mesh, mesh.boundary.edges[e], removed, touched);
   mark_boundary_and_classify(mesh);
 
   MesherOptions refine = options.mesher;

@@ -2,6 +2,8 @@
 // triangulation, not from scratch.
 //   1. coarsen: interior vertices whose edges are all shorter than h_new / coarsen_factor are removed
 //      (Delaunay vertex removal, an independent set per sweep);
+//      boundary vertices whose edges are that short are removed along their curve (the two edges
+//      at the vertex merge into one on the same curve piece; corners and piece ends stay);
 //   2. boundary: boundary edges longer than split_factor * h_new are split on their curve;
 //   3. refine: every interior triangle is classified against the new size field; triangles that fit
 //      stay accepted and untouched, the others return to non-accepted, and method 2's front
@@ -20,12 +22,14 @@ namespace rebay {
 struct AdaptOptions {
   MesherOptions mesher;         // method 2 settings for the refinement and smoothing
   double coarsen_factor = 1.6;  // remove a vertex whose edges are all shorter than h / factor
-  double split_factor = 1.5;    // split a boundary edge longer than factor * h
+  double split_factor = 1.1;    // split a boundary edge longer than factor * h (< 2 / sqrt 3)
   int coarsen_sweeps = 4;
+  bool coarsen_boundary = true;  // also remove boundary vertices (along their curve)
 };
 
 struct AdaptStats {
   std::int64_t removed = 0;          // interior vertices removed
+  std::int64_t boundary_removed = 0; // boundary vertices removed along their curve
   std::int64_t boundary_splits = 0;  // boundary points inserted
   std::int64_t inserted = 0;         // interior points inserted by the front
   double kept_fraction = 0;          // triangles of the old mesh present unchanged in the new one

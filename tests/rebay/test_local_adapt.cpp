@@ -94,5 +94,40 @@ TEST(LocalAdapt, SplitsBoundaryEdgesOnTheirCurve) {
   }
 }
 
+TEST(LocalAdapt, RemovesBoundaryVerticesAlongTheirCurve) {
+  // The hole's boundary made at h = 0.02, adapted to h = 0.08: vertices on the hole's circle are
+  // removed (the convex outer ellipse lies on the hull, whose vertices stay); every remaining boundary
+  // vertex is still on its curve and the mesh stays valid and conforming.
+  const UniformSizeField fine(0.02);
+  PlanarMesh mesh = ellipse_mesh(fine);
+  auto hole_edges = [](const PlanarMesh& m) {
+    std::size_t n = 0;
+    for (const BoundaryEdge& e : m.boundary.edges) n += m.boundary.piece2loop[e.piece] == 1 ? 1u : 0u;
+    return n;
+  };
+  const std::size_t before = hole_edges(mesh);
+  const UniformSizeField coarse(0.08);
+  std::vector<std::uint8_t> status;
+  const AdaptStats s = adapt_mesh(mesh, coarse, AdaptOptions{}, &status);
+  testing::expect_valid_conforming(mesh);
+  EXPECT_GT(s.boundary_removed, static_cast<std::int64_t>(before / 3));
+  EXPECT_LT(hole_edges(mesh), before / 2);
+  EXPECT_GE(hole_edges(mesh), 12u);
+  for (const BoundaryEdge& e : mesh.boundary.edges) {
+    const Vec2& p = mesh.tri.points[e.a];
+    if (mesh.boundary.piece2loop[e.piece] == 1) {
+      EXPECT_NEAR((p - Vec2(1.0, 0.0)).norm(), 0.25, 1e-12);
+      EXPECT_NE(status[e.a], 2);
+    }
+    EXPECT_LE((mesh.tri.points[e.b] - p).norm(), 1.5 * 0.08);  // no merged edge asks for a split
+  }
+  // Turned off, the hole keeps its boundary.
+  PlanarMesh again = ellipse_mesh(fine);
+  AdaptOptions off;
+  off.coarsen_boundary = false;
+  EXPECT_EQ(adapt_mesh(again, coarse, off).boundary_removed, 0);
+  EXPECT_EQ(hole_edges(again), before);
+}
+
 }  // namespace
 }  // namespace rebay
