@@ -129,6 +129,9 @@ TetDomain read_tet_geometry(const ParamTable& g, const std::filesystem::path& ba
 }
 
 int mesh_case_3d(const CaseConfig& config, const Mesh3dRequest& request) {
+  // Unknown or clashing output formats are refused before meshing.
+  const std::vector<MeshFormat> formats =
+      parse_mesh_formats(request.formats.empty() ? config.output.formats : request.formats);
   const ParamTable& geometry = config.section("geometry");
   const TetDomain domain = read_tet_geometry(geometry, config.directory);
   Vec3 lo, hi;
@@ -185,15 +188,7 @@ int mesh_case_3d(const CaseConfig& config, const Mesh3dRequest& request) {
   std::vector<double> h(r.mesh.points.size());
   for (std::size_t i = 0; i < h.size(); ++i) h[i] = size->size3(r.mesh.points[i]);
   fields.point_fields.push_back(Field::scalar("h", std::move(h)));
-  const std::vector<std::string> formats = request.formats.empty() ? config.output.formats : request.formats;
-  for (const std::string& format : formats) {
-    const std::filesystem::path path = out_dir / ("mesh." + format);
-    if (format == "vtu") {
-      write_vtu(path, r.mesh, fields);
-    } else {
-      write_mesh(path, r.mesh, fields);
-    }
-  }
+  write_mesh_files(out_dir, "mesh", r.mesh, fields, formats);
   const TetQualityReport q = measure_tet_quality(r.mesh, size.get());
   std::ostringstream extra;
   extra.precision(6);
