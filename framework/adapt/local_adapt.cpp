@@ -169,10 +169,15 @@ std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions
   std::int64_t count = 0;
   Star star;
   std::vector<std::uint8_t> blocked;
+  // The first sweep looks at every vertex; a later one only at the neighbours of the vertices the
+  // previous sweep removed (no other star changed).
+  std::vector<Index> candidates(static_cast<std::size_t>(tri.num_vertices())), next;
+  for (Index v = 0; v < tri.num_vertices(); ++v) candidates[static_cast<std::size_t>(v)] = v;
+  blocked.assign(tri.points.size(), 0);
   for (int sweep = 0; sweep < options.coarsen_sweeps; ++sweep) {
-    blocked.assign(tri.points.size(), 0);
     std::int64_t this_sweep = 0;
-    for (Index v = 0; v < tri.num_vertices(); ++v) {
+    next.clear();
+    for (Index v : candidates) {
       if (mesh.vert_on_boundary[v] || removed[v] || blocked[v] || tri.vert2tri[v] == kNone) continue;
       if (!gather_star(tri, v, star)) continue;
       const double limit = size.size(tri.points[v]) / options.coarsen_factor;
@@ -183,10 +188,16 @@ std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions
       if (!remove_vertex(tri, v, star)) continue;
       removed[v] = 1;
       ++this_sweep;
-      for (Index u : ring) blocked[u] = 1, touched[u] = 1;  // an independent set per sweep
+      for (Index u : ring) {
+        if (!blocked[u]) next.push_back(u);
+        blocked[u] = 1, touched[u] = 1;  // an independent set per sweep
+      }
     }
     count += this_sweep;
     if (this_sweep == 0) break;
+    for (Index u : next) blocked[u] = 0;
+    std::sort(next.begin(), next.end());
+    candidates.swap(next);
   }
   return count;
 }
@@ -382,8 +393,9 @@ AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOption
   AdaptStats stats;
   if (tri.vert2tri.size() != tri.points.size()) tri.build_vert2tri();
   std::unordered_set<TriangleKey, TriangleKeyHash> before;
-  for (Index t = 0; t < tri.num_triangles(); ++t)
-    if (interior(tri, t)) before.insert(key_of(tri, t));
+  if (options.count_kept)
+    for (Index t = 0; t < tri.num_triangles(); ++t)
+      if (interior(tri, t)) before.insert(key_of(tri, t));
   const Index old_vertices = tri.num_vertices();
   std::vector<std::uint8_t> removed(tri.points.size(), 0), touched(tri.points.size(), 0);
 

@@ -25,6 +25,7 @@ struct AdaptOptions {
   double split_factor = 1.1;    // split a boundary edge longer than factor * h (< 2 / sqrt 3)
   int coarsen_sweeps = 4;
   bool coarsen_boundary = true;  // also remove boundary vertices (along their curve)
+  bool count_kept = true;        // compute AdaptStats::kept_fraction (a hash set of the old triangles)
 };
 
 struct AdaptStats {
@@ -32,7 +33,7 @@ struct AdaptStats {
   std::int64_t boundary_removed = 0; // boundary vertices removed along their curve
   std::int64_t boundary_splits = 0;  // boundary points inserted
   std::int64_t inserted = 0;         // interior points inserted by the front
-  double kept_fraction = 0;          // triangles of the old mesh present unchanged in the new one
+  double kept_fraction = 0;          // triangles of the old mesh present unchanged (if count_kept)
   double seconds = 0;
 };
 
