@@ -36,7 +36,18 @@ int run_solve(const SolveArgs& args) {
   Progress progress("meshing");
   MesherOptions mesher = config.mesher;
   mesher.progress = [&progress](std::int64_t points) { progress.update(std::to_string(points) + " points"); };
-  const MeshedDomain meshed = mesh_domain(config.domain, config.size, config.directory, mesher, args.max_cells);
+  // Errors of the meshing and the solve (geometry, size field, --max-cells, divergence) name the case file.
+  const auto naming_the_case = [&config](const Error& e) {
+    const std::string what = e.what();
+    return what.find(config.file.string()) != std::string::npos ? Error(what) : Error(config.file.string() + ": " + what);
+  };
+  const MeshedDomain meshed = [&] {
+    try {
+      return mesh_domain(config.domain, config.size, config.directory, mesher, args.max_cells);
+    } catch (const Error& e) {
+      throw naming_the_case(e);
+    }
+  }();
   progress.finish();
   std::printf("mesh: %d points, %d triangles (%.2f s)\n", meshed.mesh2.num_points(), meshed.mesh2.num_triangles(),
               meshed.seconds);
@@ -45,7 +56,13 @@ int run_solve(const SolveArgs& args) {
   euler2d::EulerSolver solver(options, bcs);
   solver.setup(meshed.mesh2);
   solver.initialise_free_stream();
-  const euler2d::SolveReport report = run_solver(solver, "solve");
+  const euler2d::SolveReport report = [&] {
+    try {
+      return run_solver(solver, "solve");
+    } catch (const Error& e) {
+      throw naming_the_case(e);
+    }
+  }();
   const euler2d::AeroCoefficients c = solver.coefficients();
   const double residual = solver.history().empty() ? 0.0 : solver.history().back().residual[0];
   std::printf("solve: %d iterations (%s), density residual %.3e (%.2f orders), CL %.5f, CD %.5f, CM %.5f (%.2f s)\n",
