@@ -21,10 +21,11 @@ targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for f in "$root"/fuzz/fuzz_*.cpp; do t=$(basename "$f" .cpp); targets+=("${t#fuzz_}"); done
 fi
+mkdir -p "$dir"
 # -O1 without NDEBUG: fast to compile, and REBAY_ASSERT's internal invariants are checked while fuzzing.
 CC=$cc CXX=$cxx cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
   -DCMAKE_C_FLAGS_RELEASE=-O1 -DREBAY_FUZZ=ON -DREBAY_BUILD_TESTS=OFF \
-  -DREBAY_BUILD_BENCH=OFF "${launcher[@]}" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; exit 1; }
+  -DREBAY_BUILD_BENCH=OFF "${launcher[@]}" > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
 cmake --build "$dir" -j "$jobs" --target "${targets[@]/#/fuzz_}"
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
