@@ -50,21 +50,50 @@ std::uint64_t hilbert_index3(std::uint32_t x, std::uint32_t y, std::uint32_t z, 
 
 namespace {
 
-// Bits per axis: 2 x 16 in 2D (65536 cells per axis), 3 x 12 in 3D, so that round (4 bits) |
-// Hilbert index | point id (24 bits) fits one 64-bit key.
+// Bits per axis: in 2D enough for about 64 grid cells per point (at most 16: 65536 cells per axis),
+// 12 in 3D, so that round (4 bits) | Hilbert index | point id (24 bits) fits one 64-bit key.
+// Fewer bits mean fewer radix-sort passes; points sharing a cell keep their id order.
 template <int D>
-constexpr int kBits = D == 2 ? 16 : 12;
+int grid_bits(std::size_t n) {
+  if constexpr (D == 2) {
+    return std::clamp((static_cast<int>(std::bit_width(n)) + 1) / 2 + 3, 4, 16);
+  } else {
+    return 12;
+  }
+}
+
+// Stable LSD radix sort of keys by their bits [lo_bit, hi_bit), 11 bits per pass: keys equal there
+// keep their relative order.
+void radix_sort(std::vector<std::uint64_t>& keys, int lo_bit, int hi_bit) {
+  constexpr int kRadix = 11;
+  std::vector<std::uint64_t> tmp(keys.size());
+  std::vector<std::size_t> count(std::size_t{1} << kRadix);
+  for (int shift = lo_bit; shift < hi_bit; shift += kRadix) {
+    const int width = std::min(kRadix, hi_bit - shift);
+    const std::uint64_t mask = (std::uint64_t{1} << width) - 1;
+    std::fill(count.begin(), count.end(), std::size_t{0});
+    for (const std::uint64_t k : keys) ++count[(k >> shift) & mask];
+    std::size_t sum = 0;
+    for (std::size_t& c : count) {
+      const std::size_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (const std::uint64_t k : keys) tmp[count[(k >> shift) & mask]++] = k;
+    keys.swap(tmp);
+  }
+}
 
 struct Keyed {
   std::uint64_t key;
   Index id;
 };
 
-// Points sorted by (round_of(i), Hilbert index on a 2^kBits grid over the bounding box), D = 2, 3.
+// Points sorted by (round_of(i), Hilbert index on a 2^bits grid (grid_bits) over the bounding box), D = 2, 3.
 template <int D, class KeyFn>
 std::vector<Index> sorted_by_key(std::span<const Eigen::Matrix<double, D, 1>> points, KeyFn round_of) {
-  constexpr int bits = kBits<D>;
   const std::size_t n = points.size();
+  const int bits = grid_bits<D>(n);
   std::vector<Index> out(n);
   if (n == 0) return out;
   Eigen::Matrix<double, D, 1> lo = points[0], hi = points[0];
@@ -91,7 +120,8 @@ std::vector<Index> sorted_by_key(std::span<const Eigen::Matrix<double, D, 1>> po
     // round (4 bits) | Hilbert index (32 or 36 bits) | point id (24 bits): one plain integer sort.
     std::vector<std::uint64_t> keys(n);
     for (std::size_t i = 0; i < n; ++i) keys[i] = (hilbert_of(i) << 24) | i;
-    std::sort(keys.begin(), keys.end());
+    // The ids (low 24 bits) are already in order: a stable sort by the bits above them suffices.
+    radix_sort(keys, 24, 24 + 4 + D * bits);
     for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<Index>(keys[i] & 0xFFFFFFu);
     return out;
   }

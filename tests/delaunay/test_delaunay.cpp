@@ -3,6 +3,8 @@
 // formula holds, and duplicates are reported with the id of the point they repeat.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <set>
 
 #include "delaunay/bowyer_watson.hpp"
@@ -138,6 +140,47 @@ TEST(Delaunay, ValidateCatchesCorruption) {
   Triangulation broken = r.tri;
   broken.tri2tri[3 * t] = broken.tri2tri[3 * t + 1];
   EXPECT_NE(validate(broken), "");
+}
+
+// The set of real triangles, each as its vertex triple rotated to start at the smallest id.
+std::set<std::array<Index, 3>> triangle_set(const Triangulation& tri) {
+  std::set<std::array<Index, 3>> out;
+  for (Index t = 0; t < tri.num_triangles(); ++t) {
+    if (!tri.is_real(t)) continue;
+    std::array<Index, 3> v = {tri.vertex(t, 0), tri.vertex(t, 1), tri.vertex(t, 2)};
+    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+    out.insert(v);
+  }
+  return out;
+}
+
+// delaunay_triangulate's specialised insertion (unmarked ordered cavity search, appended slots)
+// against the general BowyerWatson inserting the same points one by one in input order: on
+// points in general position the Delaunay triangulation is unique, so the two must agree exactly.
+TEST(Delaunay, BulkInsertionAgreesWithIncrementalBowyerWatson) {
+  for (const auto& points : {testing::uniform_points(5000, 21), testing::gaussian_clusters(5000, 4, 22)}) {
+    const DelaunayResult bulk = delaunay_triangulate(points);
+    ASSERT_EQ(validate(bulk.tri, {.check_delaunay = true}), "");
+    Triangulation tri;
+    tri.points = points;
+    Index c = 2;
+    while (orient2d(points[0], points[1], points[c]) == 0) ++c;
+    const bool ccw = orient2d(points[0], points[1], points[c]) > 0;
+    const Index a = 0, b = ccw ? 1 : c, d = ccw ? c : 1;
+    for (int i = 0; i < 4; ++i) tri.allocate_triangle();
+    tri.set_triangle(0, a, b, d, 1, 2, 3);
+    tri.set_triangle(1, d, b, kInfinite, 3, 2, 0);
+    tri.set_triangle(2, a, d, kInfinite, 1, 3, 0);
+    tri.set_triangle(3, b, a, kInfinite, 2, 1, 0);
+    BowyerWatson inserter(tri);
+    for (Index i = 2; i < static_cast<Index>(points.size()); ++i) {
+      if (i == c) continue;
+      ASSERT_EQ(inserter.insert(i, inserter.last_triangle()).status, InsertStatus::kInserted);
+    }
+    ASSERT_EQ(validate(tri, {.check_delaunay = true}), "");
+    EXPECT_EQ(triangle_set(bulk.tri), triangle_set(tri));
+    EXPECT_EQ(bulk.tri.num_real_triangles(), tri.num_real_triangles());
+  }
 }
 
 TEST(SpatialSort, BrioIsAPermutation) {
