@@ -6,7 +6,9 @@
 //   build/bench/bench_delaunay --quick    1e5 and 1e6 only
 //
 // Each measurement runs in a child process so that its peak RSS is its own; "bytes/pt" is the
-// child's peak RSS minus its RSS after generating the input, per point.
+// child's peak RSS minus its RSS after generating the input, per point. Seconds are given as wall
+// clock and as CPU time of the triangulation (user + system, CLOCK_PROCESS_CPUTIME_ID); on a
+// shared machine the CPU time is the steadier figure, so the ratio is the CPU-time ratio.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <random>
 #include <string>
@@ -69,8 +72,15 @@ long peak_rss_kib() {
   return r.ru_maxrss;
 }
 
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Measure {
   double seconds = 0;
+  double cpu_seconds = 0;
   long triangles = 0;
   double bytes_per_point = 0;
 };
@@ -81,9 +91,11 @@ Measure measure(const std::string& impl, const std::string& kind, long n) {
   const long base = rss_kib();
   Measure m;
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_now();
   if (impl == "rebay") {
     rebay::DelaunayResult r = rebay::delaunay_triangulate(std::move(points));
     m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.cpu_seconds = cpu_now() - c0;
     m.triangles = r.tri.num_real_triangles();
   }
 #ifdef REBAY_HAVE_CGAL
@@ -94,8 +106,10 @@ Measure measure(const std::string& impl, const std::string& kind, long n) {
     for (const Vec2& p : points) cp.emplace_back(p.x(), p.y());
     std::vector<Vec2>().swap(points);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = cpu_now();
     CGAL::Delaunay_triangulation_2<K> dt(cp.begin(), cp.end());
     m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    m.cpu_seconds = cpu_now() - c1;
     m.triangles = static_cast<long>(dt.number_of_faces());
   }
 #endif
@@ -115,7 +129,7 @@ Measure in_child(const std::string& impl, const std::string& kind, long n) {
   }
   close(fds[1]);
   Measure m;
-  if (read(fds[0], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) m.seconds = NAN;
+  if (read(fds[0], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) m.seconds = m.cpu_seconds = NAN;
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -132,21 +146,22 @@ int main(int argc, char** argv) {
   };
   std::vector<Case> cases = {{"uniform", 100000}, {"uniform", 1000000}, {"jittered-grid", 1000000}};
   if (!quick) cases.push_back({"uniform", 10000000});
-  std::printf("%-14s %9s %10s %10s %7s %10s %10s %10s\n", "points", "N", "rebay s", "CGAL s", "ratio",
-              "rebay B/pt", "CGAL B/pt", "triangles");
+  std::printf("%-14s %9s %8s %8s %9s %9s %7s %10s %10s %10s\n", "points", "N", "rebay s", "CGAL s",
+              "rebay cpu", "CGAL cpu", "ratio", "rebay B/pt", "CGAL B/pt", "triangles");
   double t_1e6 = 0, t_1e7 = 0;
   for (const Case& c : cases) {
     const Measure ours = in_child("rebay", c.kind, c.n);
 #ifdef REBAY_HAVE_CGAL
     const Measure peer = in_child("cgal", c.kind, c.n);
 #else
-    const Measure peer{NAN, 0, NAN};
+    const Measure peer{NAN, NAN, 0, NAN};
 #endif
-    std::printf("%-14s %9ld %10.3f %10.3f %7.2f %10.1f %10.1f %10ld\n", c.kind, c.n, ours.seconds, peer.seconds,
-                ours.seconds / peer.seconds, ours.bytes_per_point, peer.bytes_per_point, ours.triangles);
-    if (std::string(c.kind) == "uniform" && c.n == 1000000) t_1e6 = ours.seconds;
-    if (std::string(c.kind) == "uniform" && c.n == 10000000) t_1e7 = ours.seconds;
+    std::printf("%-14s %9ld %8.3f %8.3f %9.3f %9.3f %7.2f %10.1f %10.1f %10ld\n", c.kind, c.n, ours.seconds,
+                peer.seconds, ours.cpu_seconds, peer.cpu_seconds, ours.cpu_seconds / peer.cpu_seconds,
+                ours.bytes_per_point, peer.bytes_per_point, ours.triangles);
+    if (std::string(c.kind) == "uniform" && c.n == 1000000) t_1e6 = ours.cpu_seconds;
+    if (std::string(c.kind) == "uniform" && c.n == 10000000) t_1e7 = ours.cpu_seconds;
   }
-  if (t_1e7 > 0) std::printf("t(1e7) / t(1e6) = %.2f\n", t_1e7 / t_1e6);
+  if (t_1e7 > 0) std::printf("t(1e7) / t(1e6) = %.2f (rebay, CPU time)\n", t_1e7 / t_1e6);
   return 0;
 }
