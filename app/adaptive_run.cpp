@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "adapt/local_adapt.hpp"
 #include "adapt/mesh_topology.hpp"
 #include "adapt/solution_transfer.hpp"
 #include "core/atomic_file.hpp"
@@ -26,11 +28,19 @@ namespace e2 = euler2d;
 
 namespace {
 
-// Whether adapt_mesh() (local re-insertion, framework/adapt/local_adapt.hpp) is available.
-constexpr bool kLocalReinsertion = false;
-
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU seconds of the calling thread (the mesher is serial): less sensitive to a loaded machine than
+// wall-clock time, for the locality ratio adapt / regenerate.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// What a plug-in estimator reads: the current mesh with every sensor as a point array.
+constexpr const char* kEstimatorInput = "estimator_input.vtu";
 
 std::string cycle_file(int cycle, const char* extension) { return fmt::format("cycle_{:03d}.{}", cycle, extension); }
 
@@ -58,13 +68,16 @@ double entropy_l2(const Mesh2& mesh, const std::vector<e2::State>& w, const e2::
 
 const char* kHistoryHeader =
     "cycle,points,triangles,kept_fraction,added,removed,mesh_seconds,solve_seconds,iterations,final_residual,"
-    "orders,CL,CD,CM,entropy_l2,target_points,estimate_seconds,transfer_seconds,time,min_sigma";
+    "orders,CL,CD,CM,entropy_l2,target_points,estimate_seconds,transfer_seconds,time,min_sigma,adapted,"
+    "mesh_cpu_seconds,regenerate_seconds,regenerate_cpu_seconds";
 
 std::string history_row(const CycleRecord& r) {
-  return fmt::format("{},{},{},{:.4f},{},{},{:.4f},{:.4f},{},{:.6e},{:.3f},{:.8f},{:.8f},{:.8f},{:.6e},{:.0f},{:.4f},{:.4f},{:.6g},{:.4f}",
+  return fmt::format("{},{},{},{:.4f},{},{},{:.4f},{:.4f},{},{:.6e},{:.3f},{:.8f},{:.8f},{:.8f},{:.6e},{:.0f},{:.4f},{:.4f},{:.6g},{:.4f},"
+                     "{},{:.4f},{:.4f},{:.4f}",
                      r.cycle, r.points, r.triangles, r.kept_fraction, r.added, r.removed, r.mesh_seconds,
                      r.solve_seconds, r.iterations, r.residual, r.orders, r.cl, r.cd, r.cm, r.entropy_l2,
-                     r.target_points, r.estimate_seconds, r.transfer_seconds, r.time, r.min_sigma);
+                     r.target_points, r.estimate_seconds, r.transfer_seconds, r.time, r.min_sigma, r.adapted ? 1 : 0,
+                     r.mesh_cpu_seconds, r.regenerate_seconds, r.regenerate_cpu_seconds);
 }
 
 CycleRecord parse_history_row(const std::string& line, const std::filesystem::path& file, int line_number) {
@@ -78,7 +91,7 @@ CycleRecord parse_history_row(const std::string& line, const std::filesystem::pa
       REBAY_FAIL(file.string() << ":" << line_number << ": not a number: '" << cell << "'");
     }
   }
-  REBAY_CHECK(v.size() == 20, file.string() << ":" << line_number << ": expected 20 columns, got " << v.size());
+  REBAY_CHECK(v.size() == 24, file.string() << ":" << line_number << ": expected 24 columns, got " << v.size());
   CycleRecord r;
   r.cycle = static_cast<int>(v[0]);
   r.points = static_cast<Index>(v[1]);
@@ -100,6 +113,10 @@ CycleRecord parse_history_row(const std::string& line, const std::filesystem::pa
   r.transfer_seconds = v[17];
   r.time = v[18];
   r.min_sigma = v[19];
+  r.adapted = v[20] != 0.0;
+  r.mesh_cpu_seconds = v[21];
+  r.regenerate_seconds = v[22];
+  r.regenerate_cpu_seconds = v[23];
   return r;
 }
 
@@ -115,11 +132,6 @@ AdaptiveRun::AdaptiveRun(CaseConfig config, const RunArgs& args)
               config_.file.string() << ": `rebay run` needs an [adaptation] section (or use `rebay solve`)");
   cycles_ = args.cycles >= 0 ? args.cycles : config_.adaptation.cycles;
   regenerate_ = args.regenerate || config_.adaptation.regenerate;
-  if (!regenerate_ && !kLocalReinsertion) {
-    std::printf("%s: local re-insertion (adapt_mesh) is not in this build yet; every cycle is meshed from scratch\n",
-                config_.name.c_str());
-    regenerate_ = true;
-  }
   options_ = euler_options(config_);
   bcs_ = boundary_conditions(config_);
   registry_ = make_registry();
@@ -174,11 +186,14 @@ int AdaptiveRun::run() {
 
 void AdaptiveRun::make_initial_mesh() {
   const auto t0 = Clock::now();
+  const double cpu0 = thread_cpu_seconds();
   SizeFieldPtr size = create_size_field(config_.size, context_, registry_);
   initial_size_ = size;
   check_predicted_cell_count(*size, *context_.domain_box, domain_polygons(config_.domain), 2.0 * config_.adaptation.max_points);
   PlanarMesh planar = generate_mesh(config_.domain, *size, config_.mesher);
   set_mesh(std::move(planar), std::move(size), seconds_since(t0));
+  record_.mesh_cpu_seconds = record_.regenerate_cpu_seconds = thread_cpu_seconds() - cpu0;
+  record_.regenerate_seconds = record_.mesh_seconds;
   status_.assign(mesh_.points.size(), 1);
   log(fmt::format("initial mesh {} points, {} triangles ({:.2f} s)", mesh_.num_points(), mesh_.num_triangles(),
                   record_.mesh_seconds));
@@ -268,6 +283,12 @@ ParamTable AdaptiveRun::estimator_table() const {
       set_from("refine_limit", ParamValue(a.refine_limit));
     }
   }
+  if (a.estimator == "plugin") {
+    // A plug-in estimator reads the solution from estimator_input.vtu; its provider declares `solution`.
+    ParamTable params = t.contains("params") ? t.get_table("params") : ParamTable("adaptation.estimator_params.params");
+    params.set("solution", ParamValue((out_dir_ / kEstimatorInput).string()));
+    t.set("params", std::move(params), t.location_of("params"));
+  }
   if (a.hmin > 0.0) set_from("hmin", ParamValue(a.hmin));
   if (a.hmax > 0.0) set_from("hmax", ParamValue(a.hmax));
   if (a.gradation > 0.0) set_from("gradation", ParamValue(a.gradation));
@@ -284,6 +305,12 @@ void AdaptiveRun::estimate() {
     for (std::size_t i = 0; i < mesh_.points.size(); ++i) snapshot->upper_bound[i] = initial_size_->size(mesh_.points[i]);
   }
   register_estimators(registry_, snapshot, estimate_);
+  if (config_.adaptation.estimator != "hessian" && config_.adaptation.estimator != "loehner") {
+    // Another provider (a plug-in) sees the solution through a file: the mesh with every sensor.
+    MeshFields sensors;
+    for (const auto& [name, values] : snapshot->sensors) sensors.point_fields.push_back(Field::scalar(name, values));
+    write_vtu(out_dir_ / kEstimatorInput, mesh_, sensors);
+  }
   *estimate_ = EstimateRecord{};
   next_size_ = registry_.create(estimator_table(), context_);
   record_.estimate_seconds = seconds_since(t0);
@@ -294,22 +321,52 @@ void AdaptiveRun::estimate() {
 }
 
 void AdaptiveRun::adapt() {
-  const auto t0 = Clock::now();
   const double predicted = predicted_cell_count(*next_size_, *context_.domain_box, domain_polygons(config_.domain)) / 2.0;
   REBAY_CHECK(predicted <= config_.adaptation.max_points,
               config_.file.string() << ": adaptation: the estimated size field asks for about " << predicted
                                     << " points, more than adaptation.max_points = "
                                     << config_.adaptation.max_points);
-  // Local re-insertion needs the triangulation of this cycle; after --resume it is rebuilt from scratch
-  // once. Until framework/adapt/local_adapt.cpp (adapt_mesh) is in the tree every cycle regenerates.
-  const bool from_scratch = regenerate_ || planar_.tri.points.empty();
-  next_planar_ = generate_mesh(config_.domain, *next_size_, config_.mesher);
+  // Local re-insertion adapts the triangulation of this cycle (framework/adapt/local_adapt.hpp); after
+  // --resume it is not stored, so the first next mesh is regenerated once.
+  next_adapted_ = !regenerate_ && !planar_.tri.points.empty();
+  const auto t0 = Clock::now();
+  const double cpu0 = thread_cpu_seconds();
+  if (next_adapted_) {
+    next_planar_ = std::move(planar_);
+    planar_ = PlanarMesh{};
+    AdaptOptions options;
+    options.mesher = config_.mesher;
+    options.count_kept = false;  // compare_meshes below counts by positions, outside the timing
+    adapt_stats_ = adapt_mesh(next_planar_, *next_size_, options);
+  } else {
+    next_planar_ = generate_mesh(config_.domain, *next_size_, config_.mesher);
+  }
   next_mesh_seconds_ = seconds_since(t0);
+  next_mesh_cpu_seconds_ = thread_cpu_seconds() - cpu0;
   next_mesh_ = to_mesh2(next_planar_);
+  // The locality figure of issue 6: a regeneration to the same size field, only timed (the adapted
+  // mesh is the one used); with --regenerate the mesh itself is that regeneration.
+  if (next_adapted_) {
+    const auto t1 = Clock::now();
+    const double cpu1 = thread_cpu_seconds();
+    const PlanarMesh scratch = generate_mesh(config_.domain, *next_size_, config_.mesher);
+    next_regenerate_cpu_seconds_ = thread_cpu_seconds() - cpu1;
+    next_regenerate_seconds_ = seconds_since(t1);
+  } else {
+    next_regenerate_seconds_ = next_mesh_seconds_;
+    next_regenerate_cpu_seconds_ = next_mesh_cpu_seconds_;
+  }
   change_ = compare_meshes(mesh_, next_mesh_);
-  log(fmt::format("{} {} points, {} triangles ({:.2f} s; {:.1f}% of the triangles kept, {} points added, {} removed)",
-                  from_scratch ? "regenerated" : "adapted", next_mesh_.num_points(), next_mesh_.num_triangles(),
-                  next_mesh_seconds_, 100.0 * change_.kept_triangle_fraction, change_.added, change_.removed));
+  if (next_adapted_)
+    log(fmt::format("local re-insertion: {} interior and {} boundary vertices removed, {} boundary splits, {} "
+                    "points inserted by the front",
+                    adapt_stats_.removed, adapt_stats_.boundary_removed, adapt_stats_.boundary_splits,
+                    adapt_stats_.inserted));
+  log(fmt::format("{} {} points, {} triangles ({:.2f} s, {:.2f} s CPU; regenerating: {:.2f} s CPU; {:.1f}% of the "
+                  "triangles kept, {} points added, {} removed)",
+                  next_adapted_ ? "adapted" : "regenerated", next_mesh_.num_points(), next_mesh_.num_triangles(),
+                  next_mesh_seconds_, next_mesh_cpu_seconds_, next_regenerate_cpu_seconds_,
+                  100.0 * change_.kept_triangle_fraction, change_.added, change_.removed));
 }
 
 void AdaptiveRun::write_outputs() {
@@ -337,10 +394,12 @@ void AdaptiveRun::write_outputs() {
   write_vtu(vtu, mesh_, fields);
   pvd_.add(unsteady() ? time_ : static_cast<double>(cycle_), vtu);
   if (config_.output.previews)
-    write_solution_preview(out_dir_ / cycle_file(cycle_, "png"), mesh_, w, config_,
-                           fmt::format("{} cycle {}: {} points, {} = colour, CL {:.4f}, CD {:.4f}", config_.name,
-                                       cycle_, mesh_.num_points(), config_.output.preview_field, record_.cl,
-                                       record_.cd));
+    write_solution_preview(
+        out_dir_ / cycle_file(cycle_, "png"), mesh_, w, config_,
+        unsteady() ? fmt::format("{} cycle {}: t = {:.4g}, {} points, {} = colour", config_.name, cycle_, time_,
+                                 mesh_.num_points(), config_.output.preview_field)
+                   : fmt::format("{} cycle {}: {} points, {} = colour, CL {:.4f}, CD {:.4f}", config_.name, cycle_,
+                                 mesh_.num_points(), config_.output.preview_field, record_.cl, record_.cd));
   history_.push_back(record_);
   atomic_write_stream(out_dir_ / "history.csv", [&](std::ostream& out) {
     out << kHistoryHeader << "\n";
@@ -386,6 +445,10 @@ void AdaptiveRun::transfer() {
   record_.added = change.added;
   record_.removed = change.removed;
   record_.transfer_seconds = seconds;
+  record_.adapted = next_adapted_;
+  record_.mesh_cpu_seconds = next_mesh_cpu_seconds_;
+  record_.regenerate_seconds = next_regenerate_seconds_;
+  record_.regenerate_cpu_seconds = next_regenerate_cpu_seconds_;
   record_.target_points = estimate_->estimate.target_vertices;
   status_ = change.new_status;
   next_planar_ = PlanarMesh{};

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "adapt/estimator_fields.hpp"
+#include "adapt/local_adapt.hpp"
 #include "adapt/mesh_change.hpp"
 #include "config/case_config.hpp"
 #include "euler2d/euler_solver.hpp"
@@ -52,6 +53,10 @@ struct CycleRecord {
   double target_points = 0.0;   // N the estimate of the previous cycle asked for (0 for cycle 0)
   double time = 0.0;            // unsteady: physical time reached
   double min_sigma = 0.0;
+  bool adapted = false;               // the mesh came from local re-insertion (not from scratch)
+  double mesh_cpu_seconds = 0.0;      // CPU time of making this cycle's mesh (adapt or regenerate)
+  double regenerate_seconds = 0.0;    // a regeneration to the same size field (wall, CPU)
+  double regenerate_cpu_seconds = 0.0;
 };
 
 class AdaptiveRun {
@@ -101,7 +106,10 @@ class AdaptiveRun {
   PlanarMesh next_planar_;
   Mesh2 next_mesh_;
   MeshChange change_;                 // mesh_ -> next_mesh_
-  double next_mesh_seconds_ = 0.0;
+  double next_mesh_seconds_ = 0.0, next_mesh_cpu_seconds_ = 0.0;
+  double next_regenerate_seconds_ = 0.0, next_regenerate_cpu_seconds_ = 0.0;
+  bool next_adapted_ = false;
+  AdaptStats adapt_stats_;
 
   CycleRecord record_;
   std::vector<CycleRecord> history_;

@@ -11,7 +11,8 @@ void register_run(CLI::App& app, Commands& commands) {
   sub->add_option("CASE_DIR", args->input, "case directory (with case.toml)")->required();
   sub->add_option("-o,--output", args->output, "output directory (default: the case's output.directory)");
   sub->add_option("--cycles", args->cycles, "number of adaptations (default: adaptation.cycles)")->check(CLI::Range(0, 100));
-  sub->add_flag("--regenerate", args->regenerate, "mesh every cycle from scratch instead of adapting locally");
+  sub->add_flag("--regenerate", args->regenerate,
+                "mesh every cycle from scratch instead of adapting the current triangulation locally");
   sub->add_flag("--resume", args->resume, "continue the run in OUT_DIR from its last complete cycle");
   sub->add_option("--set", args->overrides, "override a key: SECTION.KEY=VALUE (TOML value), repeatable");
   commands.add(sub, [args] { return run_adaptive(*args); });

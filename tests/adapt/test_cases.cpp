@@ -60,6 +60,11 @@ VtuMesh run_case(const std::string& name, const std::string& arguments, std::fil
   if (out) *out = dir;
   const Table history = read_csv(dir / "history.csv");
   EXPECT_FALSE(history.rows.empty()) << r.output;
+  // Every mesh after the first comes from local re-insertion in the previous triangulation.
+  for (std::size_t k = 1; k < history.rows.size(); ++k) {
+    EXPECT_EQ(history.at(k, "adapted"), 1.0) << "cycle " << k;
+    EXPECT_GT(history.at(k, "kept_fraction"), 0.0) << "cycle " << k;
+  }
   // The PVD lists every cycle's VTU; each opens with the named arrays.
   vtkSmartPointer<vtkXMLDataElement> root;
   root.TakeReference(vtkXMLUtilities::ReadElementFromFile((dir / (name + ".pvd")).string().c_str()));
@@ -275,6 +280,30 @@ TEST(Commands, ResumeContinuesFromTheLastCycle) {
   EXPECT_TRUE(std::filesystem::exists(dir / "cycle_002.vtu"));
   // The restarted solve began near convergence: fewer iterations than from the free stream.
   EXPECT_LT(h.at(2, "iterations"), h.at(0, "iterations") + 20);
+}
+
+// estimator = "plugin": rebay run writes estimator_input.vtu (the mesh with every sensor) and hands its
+// path to the plug-in's provider as `solution`; the plug-in's field makes the next mesh.
+TEST(Commands, PluginEstimatorReadsTheSolutionFile) {
+  const std::filesystem::path dir = testing::fresh_directory("plugin_estimator");
+  const testing::CommandResult r = testing::run_rebay(
+      "run " + (kCases / "wedge").string() + " -o " + dir.string() +
+      " --cycles 1 --set 'adaptation.estimator=\"plugin\"' --set 'adaptation.estimator_params={file=\"" +
+      std::string(REBAY_TEST_ESTIMATOR_PLUGIN) + "\", params={h=0.04}}'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const VtuMesh input = read_vtu(dir / "estimator_input.vtu");
+  for (const char* array : {"mach", "density", "pressure", "entropy", "velocity", "total_enthalpy"})
+    EXPECT_NE(input.fields.find_point_field(array), nullptr) << array;
+  const VtuMesh next = read_vtu(dir / "cycle_001.vtu");
+  const Field& h = field(next, "h");
+  for (std::size_t i = 0; i < h.num_tuples(); ++i) ASSERT_NEAR(h.as_double(i), 0.04, 1e-12);
+  // A case whose plug-in provider lacks the `solution` key is told so.
+  const testing::CommandResult bad = testing::run_rebay(
+      "run " + (kCases / "wedge").string() + " -o " + dir.string() +
+      " --cycles 1 --set 'adaptation.estimator=\"plugin\"' --set 'adaptation.estimator_params={file=\"" +
+      std::string(REBAY_TEST_ESTIMATOR_PLUGIN) + "\", params={hh=0.04}}'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("hh: unknown key; did you mean 'h'?"), std::string::npos) << bad.output;
 }
 
 // Ctrl-C during a run: the process stops with 130 (or finishes first), every cycle listed in the PVD
