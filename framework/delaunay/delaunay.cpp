@@ -69,6 +69,7 @@ void gather(std::vector<Vec2>& values, const std::vector<Index>& order) {
 // scratch, y to the even (x) slots, then from there to its place in the odd slots, then x back.
 void scatter(std::vector<Vec2>& values, const std::vector<Index>& order) {
   const std::size_t n = values.size();
+  if (n == 0) return;                 // data() is null: no member call on it (UBSan, fuzz_mesher)
   double* d = values.data()->data();  // x0 y0 x1 y1 ... (Vec2 is two packed doubles)
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[static_cast<std::size_t>(order[i])] = d[2 * i];
@@ -120,6 +121,7 @@ class DelaunayInserter {
   }
 
  private:
+  static constexpr int kNext3[3] = {1, 2, 0};  // next3() as a table: no branch
   struct Edge {
     Index a, b;     // in the cavity's CCW order
     Index outside;  // the kept triangle across the edge
@@ -192,18 +194,21 @@ class DelaunayInserter {
       stack_.pop_back();
       const Index n = N[3 * t + k];
       const Index* nn = N + 3 * n;
-      const int j = nn[0] == t ? 0 : nn[1] == t ? 1 : 2;  // t's slot in n
+      // t's slot in n, and the slots after it; without branches (they would be mispredicted).
+      const int j = (nn[1] == t) | ((nn[2] == t) << 1);
+      const int j1 = kNext3[j], j2 = kNext3[j1];
       if (in_conflict(V + 3 * n, p)) {
         // Its two other neighbours are tested next: start loading their rows.
-        for (const int i : {next3(j), prev3(j)}) {
+        for (const int i : {j1, j2}) {
           __builtin_prefetch(V + 3 * nn[i]);
           __builtin_prefetch(N + 3 * nn[i]);
         }
         cavity_.push_back(n);
-        stack_.push_back({n, prev3(j)});
-        stack_.push_back({n, next3(j)});  // popped first: the CCW order
+        stack_.push_back({n, j2});
+        stack_.push_back({n, j1});  // popped first: the CCW order
       } else {
-        boundary_.push_back({V[3 * t + next3(k)], V[3 * t + prev3(k)], n, j});
+        const int k1 = kNext3[k];
+        boundary_.push_back({V[3 * t + k1], V[3 * t + kNext3[k1]], n, j});
       }
     }
   }
