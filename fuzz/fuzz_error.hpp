@@ -18,7 +18,9 @@ void run_expecting_clean_errors(const char* target, F&& f) {
     f();
   } catch (const Error& e) {
     const std::string what = e.what();
-    if (what.find("internal invariant") != std::string::npos || what.empty()) {
+    // Internal errors start with "internal" (REBAY_ASSERT: "internal invariant violated"); user
+    // messages start with the source's name, so an input quoting those words cannot trigger this.
+    if (what.rfind("internal", 0) == 0 || what.empty()) {
       std::fprintf(stderr, "%s: internal error: %s\n", target, e.what());
       std::abort();
     }

@@ -21,12 +21,14 @@ targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for f in "$root"/fuzz/fuzz_*.cpp; do t=$(basename "$f" .cpp); targets+=("${t#fuzz_}"); done
 fi
-mkdir -p "$dir"
-# -O1 without NDEBUG: fast to compile, and REBAY_ASSERT's internal invariants are checked while fuzzing.
-CC=$cc CXX=$cxx cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
-  -DCMAKE_C_FLAGS_RELEASE=-O1 -DREBAY_FUZZ=ON -DREBAY_BUILD_TESTS=OFF \
-  -DREBAY_BUILD_BENCH=OFF "${launcher[@]}" > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
-cmake --build "$dir" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+if [ "${REBAY_FUZZ_SKIP_BUILD:-0}" != 1 ]; then  # REBAY_FUZZ_SKIP_BUILD=1: fuzz the targets already built
+  mkdir -p "$dir"
+  # -O1 without NDEBUG: fast to compile, and REBAY_ASSERT's internal invariants are checked while fuzzing.
+  CC=$cc CXX=$cxx cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
+    -DCMAKE_C_FLAGS_RELEASE=-O1 -DREBAY_FUZZ=ON -DREBAY_BUILD_TESTS=OFF \
+    -DREBAY_BUILD_BENCH=OFF "${launcher[@]}" > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
+  cmake --build "$dir" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+fi
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
@@ -38,7 +40,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work"
   log="$dir/fuzz_$t.log"
   echo "run-fuzz: $t for $seconds s"
-  if ! "$dir/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3000 -max_len=8192 \
+  if ! "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3000 -max_len=8192 \
       -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t-" "$work" "$root/fuzz/corpus/$t" > "$log" 2>&1; then
     echo "run-fuzz: $t FAILED:"; tail -n 60 "$log"; status=1
   fi
