@@ -359,9 +359,10 @@ void AdaptiveRun::adapt() {
   change_ = compare_meshes(mesh_, next_mesh_);
   if (next_adapted_)
     log(fmt::format("local re-insertion: {} interior and {} boundary vertices removed, {} boundary splits, {} "
-                    "points inserted by the front",
+                    "points inserted by the front (s: coarsen {:.3f}, boundary {:.3f}, front {:.3f}, smooth {:.3f})",
                     adapt_stats_.removed, adapt_stats_.boundary_removed, adapt_stats_.boundary_splits,
-                    adapt_stats_.inserted));
+                    adapt_stats_.inserted, adapt_stats_.seconds_coarsen, adapt_stats_.seconds_boundary,
+                    adapt_stats_.seconds_front, adapt_stats_.seconds_smooth));
   log(fmt::format("{} {} points, {} triangles ({:.2f} s, {:.2f} s CPU; regenerating: {:.2f} s CPU; {:.1f}% of the "
                   "triangles kept, {} points added, {} removed)",
                   next_adapted_ ? "adapted" : "regenerated", next_mesh_.num_points(), next_mesh_.num_triangles(),

@@ -399,17 +399,26 @@ AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOption
   const Index old_vertices = tri.num_vertices();
   std::vector<std::uint8_t> removed(tri.points.size(), 0), touched(tri.points.size(), 0);
 
+  auto lap = [last = t0]() mutable {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last).count();
+    last = now;
+    return s;
+  };
   if (options.coarsen_boundary) stats.boundary_removed = coarsen_boundary(mesh, size, options, removed, touched);
   stats.removed = coarsen(mesh, size, options, removed, touched);
+  stats.seconds_coarsen = lap();
   stats.boundary_splits = split_boundary(mesh, size, options, removed, touched);
   for (std::size_t e = 0; e < mesh.boundary.edges.size(); ++e)
     stats.removed += unencroach(mesh, mesh.boundary.edges[e], removed, touched);
   mark_boundary_and_classify(mesh);
+  stats.seconds_boundary = lap();
 
   MesherOptions refine = options.mesher;
   refine.smoothing_passes = 0;
   const MesherStats ms = generate_interior(mesh, size, refine);
   stats.inserted = ms.inserted;
+  stats.seconds_front = lap();
 
   // Smooth only what this cycle changed: new vertices, their neighbours, and the neighbours of
   // removed ones.
@@ -421,6 +430,7 @@ AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOption
   }
   if (options.mesher.smoothing_passes > 0)
     laplacian_smooth(mesh, options.mesher.smoothing_passes, options.mesher.flip_after_smoothing, &touched);
+  stats.seconds_smooth = lap();
 
   std::int64_t kept = 0;
   for (Index t = 0; t < tri.num_triangles(); ++t)

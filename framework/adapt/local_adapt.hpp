@@ -35,6 +35,8 @@ struct AdaptStats {
   std::int64_t inserted = 0;         // interior points inserted by the front
   double kept_fraction = 0;          // triangles of the old mesh present unchanged (if count_kept)
   double seconds = 0;
+  // wall seconds of the steps: coarsening, boundary splits and classification, the front, smoothing
+  double seconds_coarsen = 0, seconds_boundary = 0, seconds_front = 0, seconds_smooth = 0;
 };
 
 // Adapts `mesh` in place to `size`. Per-vertex status for outputs: 0 kept, 1 added, 2 removed
