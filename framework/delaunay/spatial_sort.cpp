@@ -6,17 +6,48 @@
 
 namespace rebay {
 
+namespace {
+
+// State machine over the four orientations of the curve: for each level, the quadrant (one bit of
+// x and of y) gives the curve's digit and the orientation of the sub-square.
+constexpr std::uint8_t kDigit[4][4] = {{0, 1, 3, 2}, {0, 3, 1, 2}, {2, 1, 3, 0}, {2, 3, 1, 0}};
+constexpr std::uint8_t kNext[4][4] = {{1, 0, 2, 0}, {0, 3, 1, 1}, {2, 2, 0, 3}, {3, 1, 3, 2}};
+
+// The same machine two levels at a time: for (state, x bits 2, y bits 2) the 4-bit digit pair in
+// the low nibble and the next state in bits 4-5. Half the dependent steps of the one-level loop.
+struct TwoLevelTable {
+  std::uint8_t entry[4][16] = {};
+  constexpr TwoLevelTable() {
+    for (unsigned state = 0; state < 4; ++state)
+      for (unsigned xy = 0; xy < 16; ++xy) {
+        const unsigned x = xy >> 2, y = xy & 3u;  // 2 bits each, high level first
+        const unsigned q1 = (((x >> 1) & 1u) << 1) | ((y >> 1) & 1u);
+        const unsigned s1 = kNext[state][q1];
+        const unsigned q2 = ((x & 1u) << 1) | (y & 1u);
+        const unsigned digits = (static_cast<unsigned>(kDigit[state][q1]) << 2) | kDigit[s1][q2];
+        entry[state][xy] = static_cast<std::uint8_t>(digits | (static_cast<unsigned>(kNext[s1][q2]) << 4));
+      }
+  }
+};
+constexpr TwoLevelTable kTwoLevels;
+
+}  // namespace
+
 std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int bits) {
-  // State machine over the four orientations of the curve: for each level, the quadrant
-  // (2 bits of x and y) gives the curve's digit and the orientation of the sub-square.
-  static constexpr std::uint8_t kDigit[4][4] = {{0, 1, 3, 2}, {0, 3, 1, 2}, {2, 1, 3, 0}, {2, 3, 1, 0}};
-  static constexpr std::uint8_t kNext[4][4] = {{1, 0, 2, 0}, {0, 3, 1, 1}, {2, 2, 0, 3}, {3, 1, 3, 2}};
   std::uint64_t d = 0;
   unsigned state = 0;
-  for (int level = bits - 1; level >= 0; --level) {
+  int level = bits - 1;
+  if (bits % 2 == 1) {  // an odd top level alone, then pairs
     const unsigned quadrant = (((x >> level) & 1u) << 1) | ((y >> level) & 1u);
-    d = (d << 2) | kDigit[state][quadrant];
+    d = kDigit[state][quadrant];
     state = kNext[state][quadrant];
+    --level;
+  }
+  for (; level > 0; level -= 2) {
+    const unsigned xy = (((x >> (level - 1)) & 3u) << 2) | ((y >> (level - 1)) & 3u);
+    const unsigned e = kTwoLevels.entry[state][xy];
+    d = (d << 4) | (e & 15u);
+    state = e >> 4;
   }
   return d;
 }
@@ -104,10 +135,17 @@ std::vector<Index> sorted_by_key(std::span<const Eigen::Matrix<double, D, 1>> po
   for (int d = 0; d < D; ++d) span = std::max(span, static_cast<long double>(hi[d]) - lo[d]);
   const long double cells = static_cast<long double>((1u << bits) - 1);
   const long double scale = span > 0 ? cells / span : 0.0L;
+  // 2D: plain double when the span is a normal double (no overflow, no subnormal scale): x87 long
+  // double arithmetic is several times slower.
+  const bool in_double = D == 2 && span < 0x1p+1000L && span > 0x1p-1000L;
+  const double scale_d = static_cast<double>(scale);
+  const std::uint32_t max_cell = (1u << bits) - 1;
   auto hilbert_of = [&](std::size_t i) {
     std::uint32_t g[D];
-    for (int d = 0; d < D; ++d)
-      g[d] = static_cast<std::uint32_t>((points[i][d] - static_cast<long double>(lo[d])) * scale);
+    for (int d = 0; d < D; ++d) {
+      g[d] = in_double ? std::min(max_cell, static_cast<std::uint32_t>((points[i][d] - lo[d]) * scale_d))
+                       : static_cast<std::uint32_t>((points[i][d] - static_cast<long double>(lo[d])) * scale);
+    }
     std::uint64_t h;
     if constexpr (D == 2) {
       h = hilbert_index(g[0], g[1], bits);

@@ -193,18 +193,21 @@ TEST(SpatialSort, BrioIsAPermutation) {
 }
 
 TEST(SpatialSort, HilbertIndexVisitsNeighbours) {
-  // Consecutive Hilbert indices are grid neighbours: the defining property of the curve.
-  const int bits = 5;
-  std::vector<std::pair<std::uint64_t, std::pair<int, int>>> cells;
-  for (int x = 0; x < 32; ++x)
-    for (int y = 0; y < 32; ++y)
-      cells.push_back({hilbert_index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), bits), {x, y}});
-  std::sort(cells.begin(), cells.end());
-  for (std::size_t i = 0; i < cells.size(); ++i) ASSERT_EQ(cells[i].first, i);
-  for (std::size_t i = 1; i < cells.size(); ++i) {
-    const int d = std::abs(cells[i].second.first - cells[i - 1].second.first) +
-                  std::abs(cells[i].second.second - cells[i - 1].second.second);
-    EXPECT_EQ(d, 1);
+  // Consecutive Hilbert indices are grid neighbours: the defining property of the curve. Odd and
+  // even bit counts (the index is computed two levels at a time, an odd top level alone).
+  for (const int bits : {1, 2, 4, 5, 6}) {
+    const int side = 1 << bits;
+    std::vector<std::pair<std::uint64_t, std::pair<int, int>>> cells;
+    for (int x = 0; x < side; ++x)
+      for (int y = 0; y < side; ++y)
+        cells.push_back({hilbert_index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), bits), {x, y}});
+    std::sort(cells.begin(), cells.end());
+    for (std::size_t i = 0; i < cells.size(); ++i) ASSERT_EQ(cells[i].first, i);
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+      const int d = std::abs(cells[i].second.first - cells[i - 1].second.first) +
+                    std::abs(cells[i].second.second - cells[i - 1].second.second);
+      EXPECT_EQ(d, 1);
+    }
   }
 }
 
