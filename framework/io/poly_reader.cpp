@@ -63,6 +63,7 @@ PolyFile parse_poly(std::string_view text, const std::string& source) {
   REBAY_CHECK(nv != 0, source << ":" << lines.line()
                               << ": vertices listed in a separate .node file are not supported; put them in the .poly");
   const long long attributes = header.size() > 2 ? lines.integer(header[2], "attribute count") : 0;
+  REBAY_CHECK(attributes >= 0, source << ":" << lines.line() << ": negative attribute count " << attributes);
   const long long markers = header.size() > 3 ? lines.integer(header[3], "marker flag") : 0;
   long long first_id = -1;
   for (long long i = 0; i < nv; ++i) {
