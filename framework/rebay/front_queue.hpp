@@ -2,6 +2,9 @@
 // obtained by regarding the triangles as a heap list"). Unlike a heap with lazy deletion it removes
 // a triangle the moment it leaves the front (deleted by a cavity, accepted, or waiting), so the heap
 // holds only the current front and stays small and in cache.
+// Each entry has a key (larger first) and a stamp (among equal keys, larger first): with keys
+// quantised by the caller and the stamp the insertion count, equal-key triangles are taken
+// newest-first, so consecutive insertions stay next to each other (docs/benchmarks.md).
 #pragma once
 
 #include <cstdint>
@@ -19,17 +22,18 @@ class FrontQueue {
   Index top() const { return heap_.front().t; }
   double top_key() const { return heap_.front().key; }
 
-  // Inserts t with `key`, or changes its key if it is already queued.
-  void push(Index t, double key) {
+  // Inserts t with `key` and `stamp`, or changes them if it is already queued.
+  void push(Index t, double key, std::int64_t stamp = 0) {
     if (t >= static_cast<Index>(pos_.size())) pos_.resize(static_cast<std::size_t>(t) * 2 + 64, kNone);
     if (pos_[t] != kNone) {
       const Index i = pos_[t];
       heap_[i].key = key;
+      heap_[i].stamp = stamp;
       sift_up(i);
       sift_down(pos_[t]);
       return;
     }
-    heap_.push_back({key, t});
+    heap_.push_back({key, stamp, t});
     pos_[t] = static_cast<Index>(heap_.size()) - 1;
     sift_up(pos_[t]);
   }
@@ -56,10 +60,15 @@ class FrontQueue {
  private:
   struct Entry {
     double key;
+    std::int64_t stamp;
     Index t;
   };
-  // Larger key first; equal keys by smaller slot, so the order is deterministic.
-  static bool before(const Entry& a, const Entry& b) { return a.key > b.key || (a.key == b.key && a.t < b.t); }
+  // Larger key first, then larger stamp, then smaller slot, so the order is deterministic.
+  static bool before(const Entry& a, const Entry& b) {
+    if (a.key != b.key) return a.key > b.key;
+    if (a.stamp != b.stamp) return a.stamp > b.stamp;
+    return a.t < b.t;
+  }
   void place(Index i, const Entry& e) {
     heap_[i] = e;
     pos_[e.t] = i;

@@ -139,6 +139,7 @@ class Generator {
   void set_size(Index t, double rho, double f_local) {
     rho_[t] = rho;
     key_[t] = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
+    if (quantise_) key_[t] = std::floor(levels_ * key_[t]) / levels_;
   }
 
   // Section 6.1: a non-accepted triangle is active when one of its neighbours is accepted or
@@ -150,7 +151,7 @@ class Generator {
     if (active) {
       if (status_[t] != Status::kActive) {
         status_[t] = Status::kActive;
-        queue_.push(t, key_[t]);
+        queue_.push(t, key_[t], quantise_ ? tri_.num_vertices() : 0);
       }
     } else {
       if (status_[t] == Status::kActive) queue_.erase(t);
@@ -237,6 +238,9 @@ class Generator {
   CavityRule rule_;
   std::vector<Status> status_;
   std::vector<double> rho_, key_;  // circumradius and front key per slot
+  // Quantised relative keys, ties newest-first (MesherOptions::front_key_levels).
+  bool quantise_ = options_.front_order == FrontOrder::kRelativeCircumradius && options_.front_key_levels > 0;
+  double levels_ = options_.front_key_levels;
   FrontQueue queue_;
 };
 
