@@ -41,6 +41,9 @@ Counts count(const Triangulation& tri) {
 void expect_valid_delaunay(const std::vector<Vec2>& points, Index expected_duplicates = 0) {
   const DelaunayResult r = delaunay_triangulate(points);
   ASSERT_EQ(r.dimension, 2);
+  // Vertex i is input point i: the points come back in input order after the insertion-order
+  // permutation and its inverse.
+  ASSERT_TRUE(r.tri.points == points);
   const std::string err = validate(r.tri, {.check_delaunay = true});
   ASSERT_EQ(err, "") << err;
   EXPECT_EQ(static_cast<Index>(r.duplicates.size()), expected_duplicates);
