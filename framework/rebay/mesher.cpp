@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
 #include "rebay/front_queue.hpp"
+#include "rebay/renumber.hpp"
 #include "rebay/smoothing.hpp"
 #include "rebay/voronoi_point.hpp"
 
@@ -246,10 +247,18 @@ class Generator {
 
 }  // namespace
 
-MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options) {
+namespace {
+
+// Insertion, then (for a new mesh) the renumbering for locality, then smoothing. The adaptive loop
+// calls generate_interior on a mesh whose vertex ids it keeps track of, so only generate_mesh
+// renumbers.
+MesherStats interior_points(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options,
+                            bool renumber) {
   MesherStats stats;
+  const Index first_interior = mesh.tri.num_vertices();
   const auto t0 = Clock::now();
   Generator(mesh, size, options, stats).run();
+  if (renumber) renumber_for_locality(mesh, first_interior);
   stats.seconds_insert = seconds_since(t0);
   if (options.smoothing_passes > 0) {
     const auto t1 = Clock::now();
@@ -261,12 +270,18 @@ MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const Mes
   return stats;
 }
 
+}  // namespace
+
+MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options) {
+  return interior_points(mesh, size, options, false);
+}
+
 PlanarMesh generate_mesh(const Domain& domain, const SizeField& size, const MesherOptions& options,
                          MesherStats* stats_out) {
   const auto t0 = Clock::now();
   PlanarMesh mesh = triangulate_boundary(discretise_boundary(domain, size));
   const double boundary_seconds = seconds_since(t0);
-  MesherStats stats = generate_interior(mesh, size, options);
+  MesherStats stats = interior_points(mesh, size, options, true);
   stats.seconds_boundary = boundary_seconds;
   stats.recovery_points = mesh.recovery_points;
   if (stats_out) *stats_out = stats;
