@@ -69,15 +69,15 @@ double entropy_l2(const Mesh2& mesh, const std::vector<e2::State>& w, const e2::
 const char* kHistoryHeader =
     "cycle,points,triangles,kept_fraction,added,removed,mesh_seconds,solve_seconds,iterations,final_residual,"
     "orders,CL,CD,CM,entropy_l2,target_points,estimate_seconds,transfer_seconds,time,min_sigma,adapted,"
-    "mesh_cpu_seconds,regenerate_seconds,regenerate_cpu_seconds";
+    "mesh_cpu_seconds,regenerate_seconds,regenerate_cpu_seconds,target_within_10pct";
 
 std::string history_row(const CycleRecord& r) {
   return fmt::format("{},{},{},{:.4f},{},{},{:.4f},{:.4f},{},{:.6e},{:.3f},{:.8f},{:.8f},{:.8f},{:.6e},{:.0f},{:.4f},{:.4f},{:.6g},{:.4f},"
-                     "{},{:.4f},{:.4f},{:.4f}",
+                     "{},{:.4f},{:.4f},{:.4f},{:.4f}",
                      r.cycle, r.points, r.triangles, r.kept_fraction, r.added, r.removed, r.mesh_seconds,
                      r.solve_seconds, r.iterations, r.residual, r.orders, r.cl, r.cd, r.cm, r.entropy_l2,
                      r.target_points, r.estimate_seconds, r.transfer_seconds, r.time, r.min_sigma, r.adapted ? 1 : 0,
-                     r.mesh_cpu_seconds, r.regenerate_seconds, r.regenerate_cpu_seconds);
+                     r.mesh_cpu_seconds, r.regenerate_seconds, r.regenerate_cpu_seconds, r.target_within_10pct);
 }
 
 CycleRecord parse_history_row(const std::string& line, const std::filesystem::path& file, int line_number) {
@@ -91,7 +91,7 @@ CycleRecord parse_history_row(const std::string& line, const std::filesystem::pa
       REBAY_FAIL(file.string() << ":" << line_number << ": not a number: '" << cell << "'");
     }
   }
-  REBAY_CHECK(v.size() == 24, file.string() << ":" << line_number << ": expected 24 columns, got " << v.size());
+  REBAY_CHECK(v.size() == 25, file.string() << ":" << line_number << ": expected 25 columns, got " << v.size());
   CycleRecord r;
   r.cycle = static_cast<int>(v[0]);
   r.points = static_cast<Index>(v[1]);
@@ -117,6 +117,7 @@ CycleRecord parse_history_row(const std::string& line, const std::filesystem::pa
   r.mesh_cpu_seconds = v[21];
   r.regenerate_seconds = v[22];
   r.regenerate_cpu_seconds = v[23];
+  r.target_within_10pct = v[24];
   return r;
 }
 
@@ -357,6 +358,10 @@ void AdaptiveRun::adapt() {
     next_regenerate_cpu_seconds_ = next_mesh_cpu_seconds_;
   }
   change_ = compare_meshes(mesh_, next_mesh_);
+  // Where the target changed little: the fraction of the old mesh's points with h_next within 10% of h.
+  std::size_t within = 0;
+  for (const Vec2& x : mesh_.points) within += std::fabs(next_size_->size(x) / size_->size(x) - 1.0) < 0.1 ? 1u : 0u;
+  next_target_within_ = mesh_.points.empty() ? 0.0 : static_cast<double>(within) / static_cast<double>(mesh_.points.size());
   if (next_adapted_)
     log(fmt::format("local re-insertion: {} interior and {} boundary vertices removed, {} boundary splits, {} "
                     "points inserted by the front (s: coarsen {:.3f}, boundary {:.3f}, front {:.3f}, smooth {:.3f})",
@@ -450,6 +455,7 @@ void AdaptiveRun::transfer() {
   record_.mesh_cpu_seconds = next_mesh_cpu_seconds_;
   record_.regenerate_seconds = next_regenerate_seconds_;
   record_.regenerate_cpu_seconds = next_regenerate_cpu_seconds_;
+  record_.target_within_10pct = next_target_within_;
   record_.target_points = estimate_->estimate.target_vertices;
   status_ = change.new_status;
   next_planar_ = PlanarMesh{};

@@ -57,6 +57,7 @@ struct CycleRecord {
   double mesh_cpu_seconds = 0.0;      // CPU time of making this cycle's mesh (adapt or regenerate)
   double regenerate_seconds = 0.0;    // a regeneration to the same size field (wall, CPU)
   double regenerate_cpu_seconds = 0.0;
+  double target_within_10pct = 0.0;   // previous mesh's points where this mesh's h is within 10% of theirs
 };
 
 class AdaptiveRun {
@@ -109,6 +110,7 @@ class AdaptiveRun {
   double next_mesh_seconds_ = 0.0, next_mesh_cpu_seconds_ = 0.0;
   double next_regenerate_seconds_ = 0.0, next_regenerate_cpu_seconds_ = 0.0;
   bool next_adapted_ = false;
+  double next_target_within_ = 0.0;
   AdaptStats adapt_stats_;
 
   CycleRecord record_;
