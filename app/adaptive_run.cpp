@@ -15,6 +15,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "flow_case.hpp"
+#include "io/mesh_formats.hpp"
 #include "pipeline/convergence_plot.hpp"
 #include "pipeline/mesh_case.hpp"
 #include "quality/quality.hpp"
@@ -398,6 +399,11 @@ void AdaptiveRun::write_outputs() {
   fields.cell_fields.push_back(Field::scalar("sigma", triangle_sigma(mesh_)));
   const std::filesystem::path vtu = out_dir_ / cycle_file(cycle_, "vtu");
   write_vtu(vtu, mesh_, fields);
+  // The solver formats the case asks for (output.formats: su2, msh, ...), beside the VTU.
+  std::vector<MeshFormat> formats;
+  for (MeshFormat f : parse_mesh_formats(config_.output.formats))
+    if (f != MeshFormat::Vtu) formats.push_back(f);
+  write_mesh_files(out_dir_, fmt::format("cycle_{:03d}", cycle_), mesh_, fields, formats);
   pvd_.add(unsteady() ? time_ : static_cast<double>(cycle_), vtu);
   if (config_.output.previews)
     write_solution_preview(

@@ -17,6 +17,7 @@
 
 #include "../app/run_command.hpp"
 #include "adapt_test_util.hpp"
+#include "io/mesh_formats.hpp"
 #include "vtk/vtu_reader.hpp"
 
 namespace rebay {
@@ -280,6 +281,28 @@ TEST(Commands, ResumeContinuesFromTheLastCycle) {
   EXPECT_TRUE(std::filesystem::exists(dir / "cycle_002.vtu"));
   // The restarted solve began near convergence: fewer iterations than from the free stream.
   EXPECT_LT(h.at(2, "iterations"), h.at(0, "iterations") + 20);
+}
+
+// output.formats: every cycle is also written for SU2 and Gmsh, with the VTU's mesh and markers.
+TEST(Commands, RunWritesTheCaseFormatsPerCycle) {
+  const std::filesystem::path dir = testing::fresh_directory("run_formats");
+  const testing::CommandResult r = testing::run_rebay(
+      "run " + (kCases / "wedge").string() + " -o " + dir.string() +
+      " --cycles 1 --set 'output.formats=[\"vtu\", \"su2\", \"msh-binary\"]'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int cycle = 0; cycle <= 1; ++cycle) {
+    const std::string stem = "cycle_00" + std::to_string(cycle);
+    const VtuMesh vtu = read_vtu(dir / (stem + ".vtu"));
+    for (const char* ext : {".su2", ".msh"}) {
+      const MeshData other = read_mesh(dir / (stem + ext));
+      EXPECT_EQ(other.mesh2.num_points(), vtu.mesh2.num_points()) << stem << ext;
+      EXPECT_EQ(other.mesh2.tri2vert, vtu.mesh2.tri2vert) << stem << ext;
+      EXPECT_EQ(other.mesh2.num_boundary_edges(), vtu.mesh2.num_boundary_edges()) << stem << ext;
+      std::vector<std::string> a = other.mesh2.marker_names, b = vtu.mesh2.marker_names;
+      std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+      EXPECT_EQ(a, b) << stem << ext;
+    }
+  }
 }
 
 // estimator = "plugin": rebay run writes estimator_input.vtu (the mesh with every sensor) and hands its
