@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite again under AddressSanitizer + UndefinedBehaviorSanitizer (gcc, -O1 as ASan
-# recommends: it compiles about twice as fast as -O3, in build-asan/), leak detection on, halting on the first report. Every report of any process (the
-# test executables and the build/rebay runs they start) is also written under
+# recommends, in build-asan/), leak detection on, halting on the first report. Every report of any
+# process (the test executables and the build/rebay runs they start) is also written under
 # build-asan/sanitizer-reports/; the script fails if any of them holds a report. LeakSanitizer
 # suppressions (third-party libraries only): scripts/lsan-suppressions.txt.
 # Benchmarks are left out (REBAY_BUILD_BENCH=OFF); every test runs. Extra arguments go to ctest.
