@@ -24,7 +24,9 @@ rm -rf "$reports"
 mkdir -p "$reports"
 # exitcode 86/87: a sanitizer report never looks like rebay's own exit codes (1 user error, 2 internal).
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:exitcode=86:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:log_path=$reports/asan"
-export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:log_path=$reports/ubsan"
+# (no log_path for UBSan: with ASan linked in, gcc 12 then drops the report; it goes to stderr, and
+# exit code 87 fails the test)
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87"
 export LSAN_OPTIONS="exitcode=86:suppressions=$root/scripts/lsan-suppressions.txt"
 status=0
 (cd "$dir" && ctest --output-on-failure -j "$jobs" "$@") || status=$?
