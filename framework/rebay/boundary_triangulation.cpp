@@ -61,13 +61,22 @@ PlanarMesh triangulate_boundary(BoundaryMesh boundary) {
   BoundaryMesh& bm = mesh.boundary;
   std::vector<std::uint8_t> sharp = find_sharp_corners(bm);
 
-  // Step 2: recover every missing edge by splitting it on its curve, until all are present.
+  // Step 2: recover every missing edge by splitting it on its curve, until all are present. A split
+  // point's cavity may delete an edge recovered earlier, so when the queue runs dry every edge is
+  // checked again (and the queue refilled with the missing ones) until none is missing.
   BowyerWatson inserter(tri);
   std::deque<Index> work;
   for (std::size_t e = 0; e < bm.edges.size(); ++e) work.push_back(static_cast<Index>(e));
   const std::size_t max_insertions = 64 * bm.edges.size() + 10000;
   std::size_t insertions = 0;
-  while (!work.empty()) {
+  for (;;) {
+    if (work.empty()) {
+      for (std::size_t e = 0; e < bm.edges.size(); ++e) {
+        int slot = 0;
+        if (find_directed_edge(tri, bm.edges[e].a, bm.edges[e].b, slot) == kNone) work.push_back(static_cast<Index>(e));
+      }
+      if (work.empty()) break;
+    }
     const Index ei = work.front();
     work.pop_front();
     const BoundaryEdge e = bm.edges[ei];
