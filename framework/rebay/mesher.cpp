@@ -165,8 +165,11 @@ class Generator {
   void classify_new(Index t, Index v) {
     const int k = tri_.slot_of_vertex(t, v);
     const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
-    const Vec2 m = 0.5 * (vertex_point(t, next3(k)) + vertex_point(t, prev3(k)));
-    const double rho = circumradius(a, b, c), f_m = f(m);
+    const Index i = tri_.tri2vert[3 * t + next3(k)], j = tri_.tri2vert[3 * t + prev3(k)];
+    // The triangle on the front edge PQ that the point was placed from: f(M) is already known.
+    const bool on_pq = (i == pq_[0] && j == pq_[1]) || (i == pq_[1] && j == pq_[0]);
+    const double rho = circumradius(a, b, c);
+    const double f_m = on_pq ? f_pq_ : f(0.5 * (tri_.points[i] + tri_.points[j]));
     set_size(t, rho, f_m);
     status_[t] = rho < options_.delta * f_m ? Status::kAccepted : Status::kWaiting;
   }
@@ -208,7 +211,9 @@ class Generator {
       const double rho_active = rho_[t];
       const Vec2 pq = q - p;
       const Vec2 inward = Vec2(-pq.y(), pq.x()).normalized();  // the active triangle is left of p->q
-      const VoronoiPoint x = voronoi_segment_point(p, q, centre, rho_active, inward, f(0.5 * (p + q)));
+      pq_[0] = tri_.tri2vert[3 * t + next3(best)], pq_[1] = tri_.tri2vert[3 * t + prev3(best)];
+      f_pq_ = f(0.5 * (p + q));
+      const VoronoiPoint x = voronoi_segment_point(p, q, centre, rho_active, inward, f_pq_);
       bool inserted = try_insert(x.x, t);
       if (x.at_voronoi_vertex) ++stats_.fallback_vertex;
       if (!inserted && !x.at_voronoi_vertex) {
@@ -239,6 +244,8 @@ class Generator {
   CavityRule rule_;
   std::vector<Status> status_;
   std::vector<double> rho_, key_;  // circumradius and front key per slot
+  Index pq_[2] = {kNone, kNone};   // method 2: the front edge of the current insertion and f at its midpoint
+  double f_pq_ = 0.0;
   // Quantised relative keys, ties newest-first (MesherOptions::front_key_levels).
   bool quantise_ = options_.front_order == FrontOrder::kRelativeCircumradius && options_.front_key_levels > 0;
   double levels_ = options_.front_key_levels;
