@@ -288,7 +288,7 @@ TEST(Commands, RunWritesTheCaseFormatsPerCycle) {
   const std::filesystem::path dir = testing::fresh_directory("run_formats");
   const testing::CommandResult r = testing::run_rebay(
       "run " + (kCases / "wedge").string() + " -o " + dir.string() +
-      " --cycles 1 --set 'output.formats=[\"vtu\", \"su2\", \"msh-binary\"]'");
+      " --cycles 1 --format su2 --format msh-binary");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (int cycle = 0; cycle <= 1; ++cycle) {
     const std::string stem = "cycle_00" + std::to_string(cycle);
