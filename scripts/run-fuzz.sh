@@ -11,6 +11,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="${REBAY_JOBS:-$(nproc)}"
 dir="${REBAY_FUZZ_DIR:-$root/build-fuzz}"
 seconds="${REBAY_FUZZ_SECONDS:-45}"
+seed="${REBAY_FUZZ_SEED:-1}"  # a fixed seed: the same run explores the same inputs first
 cc=clang-14; cxx=clang++-14
 command -v "$cxx" > /dev/null || { cc=clang; cxx=clang++; }
 launcher=()
@@ -40,7 +41,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work"
   log="$dir/fuzz_$t.log"
   echo "run-fuzz: $t for $seconds s"
-  if ! "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3000 -max_len=8192 \
+  if ! "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -seed="$seed" -timeout=20 -rss_limit_mb=3000 -max_len=8192 \
       -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t-" "$work" "$root/fuzz/corpus/$t" > "$log" 2>&1; then
     echo "run-fuzz: $t FAILED:"; tail -n 60 "$log"; status=1
   fi
