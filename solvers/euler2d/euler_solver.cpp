@@ -131,7 +131,7 @@ void EulerSolver::fail_at(int iteration, Index v, const std::string& what) const
     const Vec2& x = mesh_.points[v];
     s << ", point " << v << " at (x, y) = (" << x.x() << ", " << x.y() << ")";
   }
-  s << "; the solve stopped and keeps the last valid state (try a lower cfl_start / cfl_max, or "
+  s << "; the solve stopped and keeps the last valid state (try lower [solver] cfl and cfl_max, or "
        "order = 1 to start)";
   throw Error(s.str());
 }
