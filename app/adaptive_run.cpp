@@ -45,20 +45,6 @@ constexpr const char* kEstimatorInput = "estimator_input.vtu";
 
 std::string cycle_file(int cycle, const char* extension) { return fmt::format("cycle_{:03d}.{}", cycle, extension); }
 
-// The closed polygons of the domain (outer boundary and holes), for the predicted cell count.
-std::vector<BoundaryPolyline> domain_polygons(const Domain& domain) {
-  std::vector<BoundaryPolyline> loops;
-  for (const BoundaryLoop& loop : domain.loops) {
-    BoundaryPolyline polygon{loop.name, {}, true};
-    for (const CurvePiece& piece : loop.pieces) {
-      const int samples = piece.straight ? 1 : 128;
-      for (int i = 0; i < samples; ++i) polygon.points.push_back(piece.eval(static_cast<double>(i) / samples));
-    }
-    loops.push_back(std::move(polygon));
-  }
-  return loops;
-}
-
 double entropy_l2(const Mesh2& mesh, const std::vector<e2::State>& w, const e2::EulerOptions& o) {
   const std::vector<double> area = lumped_areas(mesh);
   const std::vector<double> s = solution_field(w, "entropy", o);

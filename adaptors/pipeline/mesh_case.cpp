@@ -38,13 +38,7 @@ SizeFieldRegistry make_registry() {
   return registry;
 }
 
-MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, const std::filesystem::path& base_dir,
-                         const MesherOptions& options, double max_cells) {
-  MeshedDomain out;
-  const SizeFieldRegistry registry = make_registry();
-  const SizeFieldContext context = size_context(domain, base_dir);
-  out.size = create_size_field(size_table, context, registry);
-  // The estimate integrates over the domain: the outer loop minus the holes, as closed polygons.
+std::vector<BoundaryPolyline> domain_polygons(const Domain& domain) {
   std::vector<BoundaryPolyline> loops;
   for (const BoundaryLoop& loop : domain.loops) {
     BoundaryPolyline polygon{loop.name, {}, true};
@@ -54,7 +48,16 @@ MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, con
     }
     loops.push_back(std::move(polygon));
   }
-  check_predicted_cell_count(*out.size, *context.domain_box, loops, max_cells);
+  return loops;
+}
+
+MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, const std::filesystem::path& base_dir,
+                         const MesherOptions& options, double max_cells) {
+  MeshedDomain out;
+  const SizeFieldRegistry registry = make_registry();
+  const SizeFieldContext context = size_context(domain, base_dir);
+  out.size = create_size_field(size_table, context, registry);
+  check_predicted_cell_count(*out.size, *context.domain_box, domain_polygons(domain), max_cells);
   const auto t0 = std::chrono::steady_clock::now();
   out.mesh = generate_mesh(domain, *out.size, options, &out.stats);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -26,6 +26,10 @@ struct MeshedDomain {
 // The size-field context of a domain: its boundary curves (sampled) and bounding box.
 SizeFieldContext size_context(const Domain& domain, const std::filesystem::path& base_dir);
 
+// The closed polygons of the domain (outer boundary and holes; curved pieces sampled at 128 points),
+// over which the predicted cell count integrates.
+std::vector<BoundaryPolyline> domain_polygons(const Domain& domain);
+
 // A registry with every built-in provider (and the plug-ins the case loads through them).
 SizeFieldRegistry make_registry();
 

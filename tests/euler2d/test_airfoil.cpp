@@ -35,37 +35,55 @@ double shock_position(const Mesh2& mesh, const std::vector<double>& cp, bool upp
   return x_shock;
 }
 
-TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
-  const Mesh2 mesh = testing::naca0012_ogrid(128, 48, 40.0);
-  EulerOptions o;
+// The case's flow (M 0.8, 1.25 degrees, wall "airfoil", far field "farfield") solved on `mesh`,
+// with the coefficients and both shock positions (where Cp crosses the sonic Cp*).
+struct NacaSolve {
+  SolveReport report;
+  AeroCoefficients c;
+  double x_upper = -1.0, x_lower = -1.0;
+  double last_history_cl = 0.0;
+};
+
+NacaSolve solve_naca0012(const Mesh2& mesh, EulerOptions o, const char* label) {
   o.mach = 0.8;
   o.alpha_deg = 1.25;
   o.max_iterations = 300;
-  o.far_field_vortex = true;
   EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
   solver.setup(mesh);
   solver.initialise_free_stream();
-  const SolveReport r = solver.solve();
-  const AeroCoefficients c = solver.coefficients();
+  NacaSolve out;
+  out.report = solver.solve();
+  out.c = solver.coefficients();
   const double g = o.gamma, m2 = o.mach * o.mach;
   const double cp_star = 2.0 / (g * m2) * (std::pow((2.0 + (g - 1.0) * m2) / (g + 1.0), g / (g - 1.0)) - 1.0);
   const FlowFields f = solver.fields();
-  const double x_upper = shock_position(mesh, f.pressure_coefficient, true, cp_star);
-  const double x_lower = shock_position(mesh, f.pressure_coefficient, false, cp_star);
-  std::printf("[naca0012 M 0.8 a 1.25, %d points] %d iterations, %.1f orders, %.2f s: CL %.4f CD %.5f "
+  out.x_upper = shock_position(mesh, f.pressure_coefficient, true, cp_star);
+  out.x_lower = shock_position(mesh, f.pressure_coefficient, false, cp_star);
+  out.last_history_cl = solver.history().back().cl;
+  const SolveReport& r = out.report;
+  std::printf("[naca0012 M 0.8 a 1.25, %s, %d points] %d iterations, %.1f orders, %.2f s: CL %.4f CD %.5f "
               "CM %.4f, shock x/c upper %.3f lower %.3f\n",
-              mesh.num_points(), r.iterations, r.orders, r.seconds, c.cl, c.cd, c.cm, x_upper, x_lower);
-  EXPECT_TRUE(r.converged) << r.stop_reason;
-  EXPECT_GT(c.cl, 0.33);
-  EXPECT_LT(c.cl, 0.38);
-  EXPECT_GT(c.cd, 0.019);
-  EXPECT_LT(c.cd, 0.027);
-  EXPECT_GT(x_upper, 0.60);
-  EXPECT_LT(x_upper, 0.67);
-  EXPECT_GT(x_lower, 0.25);  // the weaker lower-surface shock
-  EXPECT_LT(x_lower, x_upper);
+              label, mesh.num_points(), r.iterations, r.orders, r.seconds, out.c.cl, out.c.cd, out.c.cm, out.x_upper,
+              out.x_lower);
+  return out;
+}
+
+TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
+  const Mesh2 mesh = testing::naca0012_ogrid(128, 48, 40.0);
+  EulerOptions o;
+  o.far_field_vortex = true;
+  const NacaSolve s = solve_naca0012(mesh, o, "O-grid");
+  EXPECT_TRUE(s.report.converged) << s.report.stop_reason;
+  EXPECT_GT(s.c.cl, 0.33);
+  EXPECT_LT(s.c.cl, 0.38);
+  EXPECT_GT(s.c.cd, 0.019);
+  EXPECT_LT(s.c.cd, 0.027);
+  EXPECT_GT(s.x_upper, 0.60);
+  EXPECT_LT(s.x_upper, 0.67);
+  EXPECT_GT(s.x_lower, 0.25);  // the weaker lower-surface shock
+  EXPECT_LT(s.x_lower, s.x_upper);
   // The history carries CL per iteration; the last one is the reported value.
-  EXPECT_NEAR(solver.history().back().cl, c.cl, 1e-3);
+  EXPECT_NEAR(s.last_history_cl, s.c.cl, 1e-3);
 }
 
 // The acceptance case of issue 5: a fixed mesh of 1e4..3e4 points from rebay::generate_mesh
@@ -76,32 +94,17 @@ TEST(EulerAirfoil, Naca0012TransonicOnARebayMesh) {
   ASSERT_GE(mesh.num_points(), 10000);
   ASSERT_LE(mesh.num_points(), 30000);
   EulerOptions o;
-  o.mach = 0.8;
-  o.alpha_deg = 1.25;
-  o.max_iterations = 300;
   o.tolerance_orders = 4.0;  // CL, CD and the shock are settled to 1e-4 by then
-  EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
-  solver.setup(mesh);
-  solver.initialise_free_stream();
-  const SolveReport r = solver.solve();
-  const AeroCoefficients c = solver.coefficients();
-  const double g = o.gamma, m2 = o.mach * o.mach;
-  const double cp_star = 2.0 / (g * m2) * (std::pow((2.0 + (g - 1.0) * m2) / (g + 1.0), g / (g - 1.0)) - 1.0);
-  const FlowFields f = solver.fields();
-  const double x_upper = shock_position(mesh, f.pressure_coefficient, true, cp_star);
-  const double x_lower = shock_position(mesh, f.pressure_coefficient, false, cp_star);
-  std::printf("[naca0012 M 0.8 a 1.25, rebay mesh, %d points] %d iterations, %.1f orders, %.2f s: CL %.4f "
-              "CD %.5f CM %.4f, shock x/c upper %.3f lower %.3f\n",
-              mesh.num_points(), r.iterations, r.orders, r.seconds, c.cl, c.cd, c.cm, x_upper, x_lower);
-  EXPECT_TRUE(r.converged) << r.stop_reason;
-  EXPECT_GT(c.cl, 0.33);
-  EXPECT_LT(c.cl, 0.38);
-  EXPECT_GT(c.cd, 0.019);
-  EXPECT_LT(c.cd, 0.027);
-  EXPECT_GT(x_upper, 0.62);
-  EXPECT_LT(x_upper, 0.65);
-  EXPECT_GT(x_lower, 0.25);
-  EXPECT_LT(x_lower, x_upper);
+  const NacaSolve s = solve_naca0012(mesh, o, "rebay mesh");
+  EXPECT_TRUE(s.report.converged) << s.report.stop_reason;
+  EXPECT_GT(s.c.cl, 0.33);
+  EXPECT_LT(s.c.cl, 0.38);
+  EXPECT_GT(s.c.cd, 0.019);
+  EXPECT_LT(s.c.cd, 0.027);
+  EXPECT_GT(s.x_upper, 0.62);
+  EXPECT_LT(s.x_upper, 0.65);
+  EXPECT_GT(s.x_lower, 0.25);
+  EXPECT_LT(s.x_lower, s.x_upper);
 }
 
 }  // namespace
