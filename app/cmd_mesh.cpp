@@ -67,8 +67,9 @@ int run_mesh(const MeshArgs& args) {
   progress.finish();
   std::string err = validate(meshed.mesh.tri);
   REBAY_CHECK(err.empty(), "internal: the mesh failed validation: " << err);
-  write_mesh_outputs(out_dir, meshed, formats, previews);
-  std::printf("%s\n  -> %s\n", mesh_summary(meshed).c_str(), (out_dir / "mesh.vtu").string().c_str());
+  const auto written = write_mesh_outputs(out_dir, meshed, formats, previews);
+  std::printf("%s\n", mesh_summary(meshed).c_str());
+  for (const auto& path : written) std::printf("  -> %s\n", path.string().c_str());
   return 0;
 }
 

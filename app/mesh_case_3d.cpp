@@ -188,7 +188,7 @@ int mesh_case_3d(const CaseConfig& config, const Mesh3dRequest& request) {
   std::vector<double> h(r.mesh.points.size());
   for (std::size_t i = 0; i < h.size(); ++i) h[i] = size->size3(r.mesh.points[i]);
   fields.point_fields.push_back(Field::scalar("h", std::move(h)));
-  write_mesh_files(out_dir, "mesh", r.mesh, fields, formats);
+  const auto written = write_mesh_files(out_dir, "mesh", r.mesh, fields, formats);
   const TetQualityReport q = measure_tet_quality(r.mesh, size.get());
   std::ostringstream extra;
   extra.precision(6);
@@ -201,11 +201,11 @@ int mesh_case_3d(const CaseConfig& config, const Mesh3dRequest& request) {
   atomic_write_stream(out_dir / "quality.json", [&](std::ostream& out) { out << tet_quality_json(q, extra.str()); });
   std::printf("points %ld, tetrahedra %ld, meshing %.3f s (surface %.3f, boundary %.3f, volume %.3f, slivers %.3f); "
               "sigma >= 0.95: %.2f%%, mean sigma %.3f, dihedral %.1f..%.1f deg (before sliver removal %.1f), "
-              "edge/h %.3f +- %.3f\n  -> %s\n",
+              "edge/h %.3f +- %.3f\n",
               q.points, q.cells, r.seconds, r.seconds_surface, r.seconds_boundary, r.seconds_volume,
               r.seconds_slivers, 100.0 * q.fraction_sigma_095, q.mean_sigma, q.min_dihedral_deg, q.max_dihedral_deg,
-              r.sliver_stats.min_dihedral_before, q.edge_ratio_mean, q.edge_ratio_std,
-              (out_dir / "mesh.vtu").string().c_str());
+              r.sliver_stats.min_dihedral_before, q.edge_ratio_mean, q.edge_ratio_std);
+  for (const auto& path : written) std::printf("  -> %s\n", path.string().c_str());
   return 0;
 }
 

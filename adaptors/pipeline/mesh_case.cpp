@@ -66,21 +66,22 @@ MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, con
   return out;
 }
 
-void write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain& meshed,
-                        const std::vector<std::string>& formats, bool previews) {
+std::vector<std::filesystem::path> write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain& meshed,
+                                                      const std::vector<std::string>& formats, bool previews) {
   std::filesystem::create_directories(out_dir);
   MeshFields fields;
   fields.cell_fields.push_back(Field::scalar("quality", triangle_sigma(meshed.mesh2)));
   std::vector<double> h(meshed.mesh2.points.size());
   for (std::size_t i = 0; i < h.size(); ++i) h[i] = meshed.size->size(meshed.mesh2.points[i]);
   fields.point_fields.push_back(Field::scalar("h", std::move(h)));
-  write_mesh_files(out_dir, "mesh", meshed.mesh2, fields, parse_mesh_formats(formats));
+  auto written = write_mesh_files(out_dir, "mesh", meshed.mesh2, fields, parse_mesh_formats(formats));
   if (previews) {
     PreviewOptions preview;
     preview.title = std::to_string(meshed.mesh2.num_triangles()) + " triangles";
     write_mesh_png(out_dir / "mesh.png", meshed.mesh2, preview);
   }
   atomic_write_stream(out_dir / "quality.json", [&](std::ostream& out) { out << quality_json(meshed.quality); });
+  return written;
 }
 
 std::string mesh_summary(const MeshedDomain& m) {

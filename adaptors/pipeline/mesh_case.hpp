@@ -39,8 +39,9 @@ MeshedDomain mesh_domain(const Domain& domain, const ParamTable& size_table, con
 
 // Writes OUT_DIR/mesh.vtu (cell data quality, point data boundary_marker), OUT_DIR/quality.json and
 // the extra formats asked for (su2, msh), and with `previews` a PNG picture (mesh.png).
-void write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain& meshed,
-                        const std::vector<std::string>& formats, bool previews);
+// Writes the mesh files of `formats`, mesh.png (if previews) and quality.json; returns the mesh files written.
+std::vector<std::filesystem::path> write_mesh_outputs(const std::filesystem::path& out_dir, const MeshedDomain& meshed,
+                                                      const std::vector<std::string>& formats, bool previews);
 
 std::string mesh_summary(const MeshedDomain& meshed);
 

@@ -64,8 +64,13 @@ TEST(Convert, RoundTripsThroughEveryFormatKeepingMarkers) {
 
 TEST(Convert, RefusesBadNamesWithoutWriting) {
   const auto dir = fresh_directory("convert_bad");
-  ASSERT_EQ(run_rebay("mesh " + (kCases / "ellipse_uniform").string() + " --size 0.2 -o " + dir.string() +
-                      " --format su2").exit_code, 0);
+  const auto meshed = run_rebay("mesh " + (kCases / "ellipse_uniform").string() + " --size 0.2 -o " + dir.string() +
+                                " --format su2");
+  ASSERT_EQ(meshed.exit_code, 0) << meshed.output;
+  // It names the files it wrote, and only those.
+  EXPECT_NE(meshed.output.find("-> " + (dir / "mesh.su2").string()), std::string::npos) << meshed.output;
+  EXPECT_EQ(meshed.output.find("mesh.vtu"), std::string::npos) << meshed.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mesh.vtu"));
   const auto unknown = run_rebay("convert " + (dir / "mesh.su2").string() + " " + (dir / "out.obj").string());
   EXPECT_EQ(unknown.exit_code, 1) << unknown.output;
   EXPECT_NE(unknown.output.find("out.obj"), std::string::npos) << unknown.output;
