@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
 
 namespace rebay {
@@ -32,6 +33,8 @@ QualityReport measure_quality(const Mesh2& mesh, const SizeField* size) {
     const Index* v = &mesh.tri2vert[3 * t];
     const Vec2 &a = mesh.points[v[0]], &b = mesh.points[v[1]], &c = mesh.points[v[2]];
     const double s = sigma_quality(a, b, c);
+    REBAY_CHECK(std::isfinite(s), "triangle " << t << " has sigma " << s
+                                     << "; its corner coordinates or their squares are not finite");
     sum += s;
     q.min_sigma = std::min(q.min_sigma, s);
     good += s >= 0.95;

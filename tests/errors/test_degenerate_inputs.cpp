@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "delaunay/delaunay.hpp"
+#include "quality/quality.hpp"
 #include "rebay/mesher.hpp"
 
 namespace rebay {
@@ -120,18 +121,33 @@ TEST(DegenerateInputs, HolesWithin1e12OfEachOther) {
   });
 }
 
-// The mesher at extreme scales gives a valid mesh or refuses with rebay::Error, never crashes or hangs.
-// Today (reported in issue 8's note): 1e-150 meshes validly but coarser than asked; 1e150 refuses with
-// "orient2d: coordinate inf is not finite"; 1e-200 "curve 'box' encloses no area" (the area
-// underflows); 1e200 "would need about inf boundary points" (the curve length overflows).
+// The mesher at extreme scales: a domain with coordinates beyond 1e60 or an extent below 1e-60 is
+// refused up front, with a message that says to rescale (before this check, 1e-150 meshed coarser than
+// asked with sigma underflowing to 0, 1e80 crashed in the quality report, 1e150 failed in orient2d).
+// Just inside the range, the mesh is valid and as fine as asked.
 TEST(DegenerateInputs, MeshingNearTheEndsOfTheDoubleRange) {
   within_deadline("extreme scales", [] {
-    for (double scale : {1e-150, 1e150, 1e-200, 1e200}) {
+    auto domain = [](double scale) {
       Domain d;
       d.loops.push_back(make_rectangle("box", Vec2(0, 0), Vec2(4 * scale, 3 * scale), {"wall"}));
       d.loops.push_back(make_circle("hole", Vec2(2 * scale, 1.5 * scale), 0.5 * scale));
-      const UniformSizeField size(0.2 * scale);
-      expect_mesh_or_refusal(d, size, "");
+      return d;
+    };
+    for (double scale : {1e-150, 1e150, 1e-200, 1e200, 1e-80, 1e80}) {
+      try {
+        generate_mesh(domain(scale), UniformSizeField(0.2 * scale), MesherOptions{});
+        ADD_FAILURE() << "scale " << scale << " was meshed";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("rescale the geometry"), std::string::npos) << e.what();
+      }
+    }
+    const auto reference = to_mesh2(generate_mesh(domain(1.0), UniformSizeField(0.2), MesherOptions{}));
+    for (double scale : {1e-50, 1e50}) {
+      const PlanarMesh mesh = generate_mesh(domain(scale), UniformSizeField(0.2 * scale), MesherOptions{});
+      EXPECT_EQ(validate(mesh.tri, {.check_delaunay = true, .constrained_ok = true}), "") << scale;
+      const Mesh2 m = to_mesh2(mesh);
+      EXPECT_NEAR(m.num_triangles(), reference.num_triangles(), 0.05 * reference.num_triangles()) << scale;
+      EXPECT_GT(measure_quality(m, nullptr).fraction_sigma_095, 0.8) << scale;
     }
   });
 }
