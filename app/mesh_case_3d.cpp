@@ -173,7 +173,15 @@ int mesh_case_3d(const CaseConfig& config, const Mesh3dRequest& request) {
   options.slivers.smoothing_passes = config.mesher.smoothing_passes;  // 0 when smoothing = false
   Progress progress("meshing");
   options.volume.progress = [&progress](std::int64_t points) { progress.update(std::to_string(points) + " points"); };
-  TetMeshResult r = mesh_tet_domain(domain, *size, options);
+  TetMeshResult r = [&] {
+    try {
+      return mesh_tet_domain(domain, *size, options);
+    } catch (const Error& e) {  // geometry errors name the case file, as in 2D
+      const std::string what = e.what();
+      if (what.find(config.file.string()) != std::string::npos) throw;
+      throw Error(config.file.string() + ": " + what);
+    }
+  }();
   progress.finish();
   const std::string err = validate(r.volume.tet);
   REBAY_CHECK(err.empty(), "internal: the tetrahedral mesh failed validation: " << err);

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "geometry/predicates.hpp"
+#include "geometry/scale_limits.hpp"
 
 namespace rebay {
 
@@ -65,12 +66,8 @@ double orient_area(const std::vector<Vec2>& pts, const std::vector<Index>& ids) 
   return 0.5 * a;
 }
 
-// Squared lengths and areas (sigma, circumradii, the predicates' error bounds) must stay inside the
-// double range, so the domain's scale is checked before any work: coordinates at most kMaxCoordinate
-// in magnitude and an extent of at least kMinExtent.
-constexpr double kMaxCoordinate = 1e60, kMinExtent = 1e-60;
-
-void check_domain_scale(const Domain& domain) {
+// The bounding box of every curve, sampled, against the meshers' coordinate range.
+void check_curves_scale(const Domain& domain) {
   double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
   for (const BoundaryLoop& loop : domain.loops)
     for (const CurvePiece& piece : loop.pieces)
@@ -83,20 +80,14 @@ void check_domain_scale(const Domain& domain) {
   if (!(lo_x <= hi_x)) return;
   const double extent = std::max(hi_x - lo_x, hi_y - lo_y);
   const double magnitude = std::max({std::abs(lo_x), std::abs(hi_x), std::abs(lo_y), std::abs(hi_y)});
-  REBAY_CHECK(magnitude <= kMaxCoordinate && (extent == 0 || extent >= kMinExtent),
-              "the domain spans " << extent << " with coordinates up to " << magnitude
-                                  << " in magnitude; rebay meshes domains with coordinates of at most "
-                                  << kMaxCoordinate << " and an extent of at least " << kMinExtent
-                                  << " (beyond that, squared lengths and areas leave the double range): "
-                                     "rescale the geometry and the size field, e.g. to units where the "
-                                     "domain is of order 1");
+  check_domain_scale(extent, magnitude);
 }
 
 }  // namespace
 
 BoundaryMesh discretise_boundary(const Domain& domain, const SizeField& size) {
   REBAY_CHECK(!domain.loops.empty(), "the domain has no boundary curve");
-  check_domain_scale(domain);
+  check_curves_scale(domain);
   BoundaryMesh out;
   std::unordered_map<std::string, Index> marker_ids;
   for (std::size_t l = 0; l < domain.loops.size(); ++l) {

@@ -1,10 +1,12 @@
 #include "tet/boundary_tetrahedralisation.hpp"
 
+#include <algorithm>
 #include <deque>
 #include <sstream>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "geometry/scale_limits.hpp"
 #include "tet/bowyer_watson3.hpp"
 #include "tet/conflict.hpp"
 #include "tet/delaunay3.hpp"
@@ -226,6 +228,11 @@ class SurfaceRecovery {
 
 VolumeMesh tetrahedralise_surface(SurfaceMesh surface) {
   check_closed_surface(surface, "the domain surface");
+  if (!surface.points.empty()) {
+    Vec3 lo = surface.points[0], hi = lo;
+    for (const Vec3& p : surface.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    check_domain_scale((hi - lo).maxCoeff(), std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()));
+  }
   VolumeMesh vm;
   TetDelaunayResult dt = delaunay_tetrahedralise(surface.points);
   REBAY_CHECK(dt.dimension == 3, "the surface points are coplanar: the domain has no volume");

@@ -227,6 +227,32 @@ TEST(TetMesher, Method1OnTheCube) {
   EXPECT_GE(r.sliver_stats.min_dihedral_after, 15.0);
 }
 
+// Beyond 1e60 (or below an extent of 1e-60) the box is refused with a rescale message: before the
+// check, a 1e80 cube came out with sigma 0 everywhere and a 1e-80 one with 0-degree dihedral angles.
+// At 1e-50 and 1e50 the cube meshes as the unit cube does.
+TEST(TetMesher, DomainsOutsideTheCoordinateRangeAreRefused) {
+  for (double scale : {1e80, 1e-80}) {
+    TetDomain domain;
+    domain.box = BoxGeometry{Vec3(0, 0, 0), Vec3(scale, scale, scale)};
+    try {
+      mesh_tet_domain(domain, UniformSizeField(0.25 * scale), small_options(MeshMethod::kVoronoiSegment));
+      ADD_FAILURE() << "scale " << scale << " was meshed";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("rescale the geometry"), std::string::npos) << e.what();
+    }
+  }
+  for (double scale : {1e-50, 1e50}) {
+    TetDomain domain;
+    domain.box = BoxGeometry{Vec3(0, 0, 0), Vec3(scale, scale, scale)};
+    const UniformSizeField size(0.25 * scale);
+    TetMeshResult r = mesh_tet_domain(domain, size, small_options(MeshMethod::kVoronoiSegment));
+    expect_valid(r.volume);
+    EXPECT_NEAR(interior_volume(r.volume.tet), scale * scale * scale, 1e-12 * scale * scale * scale) << scale;
+    EXPECT_GE(r.sliver_stats.min_dihedral_after, 15.0) << scale;
+    EXPECT_GT(measure_tet_quality(r.mesh, &size).mean_sigma, 0.7) << scale;
+  }
+}
+
 TEST(TetMesher, SphereInBoxKeepsTheHoleEmpty) {
   const SurfaceMesh sphere = read_off(kSource / "cases/sphere_in_box/sphere.off", "sphere");
   TetDomain domain;
