@@ -1,17 +1,26 @@
 #include "adapt/estimator_fields.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "core/error.hpp"
 
 namespace rebay {
 
+namespace {
+std::uint64_t position_hash(const Vec2& p) {
+  return std::bit_cast<std::uint64_t>(p.x()) * 0x9E3779B97F4A7C15ull ^ std::bit_cast<std::uint64_t>(p.y());
+}
+}  // namespace
+
 NodalSizeField::NodalSizeField(Mesh2 mesh, std::vector<double> h, std::string name)
     : mesh_(std::move(mesh)), h_(std::move(h)), name_(std::move(name)) {
   REBAY_CHECK(h_.size() == mesh_.points.size(),
               "nodal size field: " << h_.size() << " sizes for " << mesh_.points.size() << " points");
   locator_ = std::make_unique<PointLocator>(mesh_);
+  node_of_.reserve(mesh_.points.size());
+  for (Index i = 0; i < mesh_.num_points(); ++i) node_of_.emplace(position_hash(mesh_.points[i]), i);
   for (Index t = 0; t < mesh_.num_triangles(); ++t) {
     const Index a = mesh_.tri2vert[3 * t], b = mesh_.tri2vert[3 * t + 1], c = mesh_.tri2vert[3 * t + 2];
     const Vec2 e1 = mesh_.points[b] - mesh_.points[a], e2 = mesh_.points[c] - mesh_.points[a];
@@ -24,7 +33,11 @@ NodalSizeField::NodalSizeField(Mesh2 mesh, std::vector<double> h, std::string na
   }
 }
 
-double NodalSizeField::size(const Vec2& x) const { return locator_->interpolate(locator_->locate(x), h_); }
+double NodalSizeField::size(const Vec2& x) const {
+  const auto it = node_of_.find(position_hash(x));
+  if (it != node_of_.end() && mesh_.points[it->second] == x) return h_[it->second];
+  return locator_->interpolate(locator_->locate(x), h_);
+}
 
 namespace {
 

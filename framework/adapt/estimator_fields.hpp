@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "adapt/error_estimator.hpp"
@@ -20,6 +21,8 @@
 namespace rebay {
 
 // A nodal size on a triangle mesh, interpolated linearly in each triangle (nearest triangle outside).
+// A query exactly at a node returns its value from a hash of the node positions, without a point
+// location (the adaptive loop queries the new target at the vertices of the mesh it was estimated on).
 class NodalSizeField final : public SizeField {
  public:
   NodalSizeField(Mesh2 mesh, std::vector<double> h, std::string name);
@@ -35,6 +38,7 @@ class NodalSizeField final : public SizeField {
   std::vector<double> h_;
   std::string name_;
   std::unique_ptr<PointLocator> locator_;
+  std::unordered_map<std::uint64_t, Index> node_of_;  // position hash -> a node there (verified)
   double lipschitz_ = 0.0;
 };
 

@@ -9,6 +9,8 @@
 #include "delaunay/bowyer_watson.hpp"
 #include "geometry/predicates.hpp"
 #include "mesh/star.hpp"
+#include "delaunay/edge_flip.hpp"
+#include "geometry/triangle_geometry.hpp"
 #include "rebay/smoothing.hpp"
 
 namespace rebay {
@@ -163,7 +165,7 @@ bool remove_vertex(Triangulation& tri, Index v, Star& star, std::size_t chord = 
   return true;
 }
 
-std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
+std::int64_t coarsen(PlanarMesh& mesh, const std::vector<double>& h, const AdaptOptions& options,
                      std::vector<std::uint8_t>& removed, std::vector<std::uint8_t>& touched) {
   Triangulation& tri = mesh.tri;
   std::int64_t count = 0;
@@ -180,9 +182,9 @@ std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions
     for (Index v : candidates) {
       if (mesh.vert_on_boundary[v] || removed[v] || blocked[v] || tri.vert2tri[v] == kNone) continue;
       if (!gather_star(tri, v, star)) continue;
-      const double limit = size.size(tri.points[v]) / options.coarsen_factor;
+      const double limit2 = h[v] * h[v] / (options.coarsen_factor * options.coarsen_factor);
       bool too_fine = true;
-      for (Index u : star.ring) too_fine = too_fine && (tri.points[u] - tri.points[v]).norm() < limit;
+      for (Index u : star.ring) too_fine = too_fine && (tri.points[u] - tri.points[v]).squaredNorm() < limit2;
       if (!too_fine) continue;
       const std::vector<Index> ring = star.ring;
       if (!remove_vertex(tri, v, star)) continue;
@@ -210,8 +212,9 @@ std::int64_t coarsen(PlanarMesh& mesh, const SizeField& size, const AdaptOptions
 // domain-side ring vertices lie strictly left of x -> y, the exterior-side ones strictly right, and
 // no ghost triangle in the star (vertices on the convex hull, such as a
 // convex outer boundary, stay). The merged edge must not be long enough to be split again.
-std::int64_t coarsen_boundary(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
-                              std::vector<std::uint8_t>& removed, std::vector<std::uint8_t>& touched) {
+std::int64_t coarsen_boundary(PlanarMesh& mesh, const SizeField& size, const std::vector<double>& h,
+                              const AdaptOptions& options, std::vector<std::uint8_t>& removed,
+                              std::vector<std::uint8_t>& touched) {
   Triangulation& tri = mesh.tri;
   BoundaryMesh& bm = mesh.boundary;
   std::int64_t count = 0;
@@ -236,11 +239,10 @@ std::int64_t coarsen_boundary(PlanarMesh& mesh, const SizeField& size, const Ada
       if (a.piece != b.piece || a.s_b != b.s_a || a.a == b.b) continue;
       const Index x = a.a, y = b.b;
       if (blocked[x] || blocked[y]) continue;
-      const double limit = size.size(tri.points[v]) / options.coarsen_factor;
+      const double limit = h[v] / options.coarsen_factor;
       if ((tri.points[x] - tri.points[v]).norm() >= limit || (tri.points[y] - tri.points[v]).norm() >= limit) continue;
       const double s_mid = 0.5 * (a.s_a + b.s_b);
-      const double h_merged = std::min({size.size(tri.points[x]), size.size(bm.pieces[a.piece].eval(s_mid)),
-                                        size.size(tri.points[y])});
+      const double h_merged = std::min({h[x], size.size(bm.pieces[a.piece].eval(s_mid)), h[y]});
       if ((tri.points[y] - tri.points[x]).norm() > 0.95 * options.split_factor * h_merged) continue;
       if (!gather_star(tri, v, star, true)) continue;
       // Rotate the star so that ring[0] = y; then ring[j] = x.
@@ -316,8 +318,9 @@ std::int64_t unencroach(PlanarMesh& mesh, const BoundaryEdge& e, std::vector<std
 // Edges longer than split_factor times the smallest size at their ends and middle are split at the
 // curve point of their middle parameter. split_factor must stay below 2 / sqrt(3): a longer front
 // edge than twice the prescribed circumradius cannot get its triangle.
-std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
-                            std::vector<std::uint8_t>& removed, std::vector<std::uint8_t>& touched) {
+std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, std::vector<double>& h_of,
+                            const AdaptOptions& options, std::vector<std::uint8_t>& removed,
+                            std::vector<std::uint8_t>& touched) {
   Triangulation& tri = mesh.tri;
   BoundaryMesh& bm = mesh.boundary;
   BowyerWatson inserter(tri);
@@ -332,7 +335,8 @@ std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const Adapt
     const Vec2 pa = tri.points[e.a], pb = tri.points[e.b];
     const double s = 0.5 * (e.s_a + e.s_b);
     const Vec2 x_curve = bm.pieces[e.piece].eval(s);
-    const double h = std::min({size.size(pa), size.size(x_curve), size.size(pb)});
+    const double h_mid = size.size(x_curve);
+    const double h = std::min({h_of[e.a], h_mid, h_of[e.b]});
     if ((pb - pa).norm() <= options.split_factor * h) continue;
     int slot = 0;
     unencroach(mesh, e, removed, touched);
@@ -363,6 +367,9 @@ std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const Adapt
       continue;
     }
     inserter.retriangulate_cavity(v);
+    h_of.push_back(x == x_curve ? h_mid : size.size(x));
+    removed.push_back(0);
+    touched.push_back(1);
     mesh.vert_on_boundary.push_back(1);
     bm.points.push_back(x);
     bm.vert2loop.push_back(bm.piece2loop[e.piece]);
@@ -384,6 +391,64 @@ std::int64_t split_boundary(PlanarMesh& mesh, const SizeField& size, const Adapt
   return splits;
 }
 
+// ---- 4. smoothing (section 7.1) of the given vertices only ----
+
+// Jacobi sweeps moving each vertex of `movable` (interior ones) to the mean of its neighbours, a
+// move undone where a triangle of its star would be inverted or flat; then the Delaunay property is
+// restored by flips around the moved vertices. Touches only the stars of `movable`.
+void smooth_locally(PlanarMesh& mesh, const std::vector<Index>& movable, int passes, bool flip) {
+  Triangulation& tri = mesh.tri;
+  std::vector<Index> verts;
+  for (Index v : movable)
+    if (!mesh.vert_on_boundary[v] && tri.vert2tri[v] != kNone) verts.push_back(v);
+  std::vector<Vec2> target(verts.size()), old(verts.size());
+  std::vector<std::uint8_t> moved(verts.size());
+  std::vector<Index> seeds;
+  for (int pass = 0; pass < passes; ++pass) {
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      Vec2 sum = Vec2::Zero();
+      int n = 0;
+      for_each_in_star(tri, verts[i], [&](Index t, int k) {
+        sum += tri.points[tri.vertex(t, next3(k))];
+        ++n;
+        return false;
+      });
+      target[i] = sum / n;
+    }
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      old[i] = tri.points[verts[i]];
+      moved[i] = target[i] != old[i];
+      tri.points[verts[i]] = target[i];
+    }
+    // Undo moves around inverted or flat triangles until every triangle around a moved vertex is CCW.
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 0; i < verts.size(); ++i) {
+        if (!moved[i]) continue;
+        const bool bad = for_each_in_star(tri, verts[i], [&](Index t, int) {
+          return orient2d(tri.points[tri.vertex(t, 0)], tri.points[tri.vertex(t, 1)], tri.points[tri.vertex(t, 2)]) <= 0;
+        });
+        if (!bad) continue;
+        // Undo this vertex; a moved neighbour that caused it is undone when its own star is checked.
+        tri.points[verts[i]] = old[i];
+        moved[i] = 0;
+        changed = true;
+      }
+    }
+    for (std::size_t i = 0; i < verts.size(); ++i)
+      if (moved[i]) seeds.push_back(tri.vert2tri[verts[i]]);
+  }
+  if (flip && !seeds.empty()) {
+    std::vector<Index> star_seeds;
+    for (Index v : verts)
+      for_each_in_star(tri, v, [&](Index t, int) {
+        if (tri.is_real(t) && !tri.is_exterior(t)) star_seeds.push_back(t);
+        return false;
+      });
+    restore_delaunay(tri, star_seeds);
+  }
+}
+
 }  // namespace
 
 AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOptions& options,
@@ -393,10 +458,13 @@ AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOption
   AdaptStats stats;
   if (tri.vert2tri.size() != tri.points.size()) tri.build_vert2tri();
   std::unordered_set<TriangleKey, TriangleKeyHash> before;
-  if (options.count_kept)
+  const Index old_vertices = tri.num_vertices();
+  std::vector<Vec2> old_points;
+  if (options.count_kept) {
     for (Index t = 0; t < tri.num_triangles(); ++t)
       if (interior(tri, t)) before.insert(key_of(tri, t));
-  const Index old_vertices = tri.num_vertices();
+    old_points = tri.points;
+  }
   std::vector<std::uint8_t> removed(tri.points.size(), 0), touched(tri.points.size(), 0);
 
   auto lap = [last = t0]() mutable {
@@ -405,37 +473,73 @@ AdaptStats adapt_mesh(PlanarMesh& mesh, const SizeField& size, const AdaptOption
     last = now;
     return s;
   };
-  if (options.coarsen_boundary) stats.boundary_removed = coarsen_boundary(mesh, size, options, removed, touched);
-  stats.removed = coarsen(mesh, size, options, removed, touched);
+  // The target at every vertex, once (the only size queries proportional to the whole mesh; a
+  // nodal field answers them at its own nodes without a search).
+  std::vector<double> h(tri.points.size(), 0.0);
+  for (Index v = 0; v < tri.num_vertices(); ++v)
+    if (tri.vert2tri[v] != kNone) h[v] = size.size(tri.points[v]);
+  if (options.coarsen_boundary) stats.boundary_removed = coarsen_boundary(mesh, size, h, options, removed, touched);
+  stats.removed = coarsen(mesh, h, options, removed, touched);
   stats.seconds_coarsen = lap();
-  stats.boundary_splits = split_boundary(mesh, size, options, removed, touched);
+  stats.boundary_splits = split_boundary(mesh, size, h, options, removed, touched);
   for (std::size_t e = 0; e < mesh.boundary.edges.size(); ++e)
     stats.removed += unencroach(mesh, mesh.boundary.edges[e], removed, touched);
   mark_boundary_and_classify(mesh);
+
+  // Section 6, step 3, from the cached sizes: f at a triangle is that of the mean of its vertices'
+  // h (for a P1 field on the old mesh exactly f at the centroid of a triangle that was there). A
+  // triangle stays accepted while rho < keep_delta * f (hysteresis: keep_delta >= delta, so a
+  // triangle the last cycle accepted is not redone for a small change of the target).
+  std::vector<std::uint8_t> accepted(static_cast<std::size_t>(tri.num_triangles()), 0);
+  std::vector<double> f(static_cast<std::size_t>(tri.num_triangles()), 0.0);
+  const double keep = std::max(options.keep_delta, options.mesher.delta);
+  for (Index t = 0; t < tri.num_triangles(); ++t) {
+    if (!interior(tri, t)) continue;
+    const Index* v = &tri.tri2vert[3 * t];
+    const Vec2 &a = tri.points[v[0]], &b = tri.points[v[1]], &c = tri.points[v[2]];
+    f[t] = circumradius_from_edge_length((h[v[0]] + h[v[1]] + h[v[2]]) / 3.0);
+    accepted[t] = circumradius(a, b, c) < keep * f[t] ? 1 : 0;
+  }
   stats.seconds_boundary = lap();
 
   MesherOptions refine = options.mesher;
   refine.smoothing_passes = 0;
-  const MesherStats ms = generate_interior(mesh, size, refine);
+  const MesherStats ms = generate_interior(mesh, size, refine, InitialClassification{&accepted, &f});
   stats.inserted = ms.inserted;
   stats.seconds_front = lap();
 
-  // Smooth only what this cycle changed: new vertices, their neighbours, and the neighbours of
-  // removed ones.
-  touched.resize(tri.points.size(), 1);
-  for (Index t = 0; t < tri.num_triangles(); ++t) {
-    if (!interior(tri, t)) continue;
-    const Index* v = &tri.tri2vert[3 * t];
-    if (v[0] >= old_vertices || v[1] >= old_vertices || v[2] >= old_vertices) touched[v[0]] = touched[v[1]] = touched[v[2]] = 1;
-  }
+  // Smooth only what this cycle changed: the new interior vertices, the kept ones whose star lost a
+  // vertex (coarsening) and, with smooth_kept_neighbours, the kept ones next to new ones. Every other
+  // vertex stays where it is, so the triangles between them are carried over unchanged.
+  std::vector<Index> movable;
+  if (options.smooth_kept_neighbours)
+    for (Index v = old_vertices; v < tri.num_vertices(); ++v)
+      if (tri.vert2tri[v] != kNone)
+        for_each_in_star(tri, v, [&](Index t, int k) {
+          const Index u = tri.vertex(t, next3(k));
+          if (u >= 0 && u < old_vertices) touched[u] = 1;
+          return false;
+        });
+  for (Index v = 0; v < tri.num_vertices(); ++v)
+    if (v >= old_vertices ? tri.vert2tri[v] != kNone : (touched[v] && !removed[v])) movable.push_back(v);
   if (options.mesher.smoothing_passes > 0)
-    laplacian_smooth(mesh, options.mesher.smoothing_passes, options.mesher.flip_after_smoothing, &touched);
+    smooth_locally(mesh, movable, options.mesher.smoothing_passes, options.mesher.flip_after_smoothing);
   stats.seconds_smooth = lap();
 
-  std::int64_t kept = 0;
-  for (Index t = 0; t < tri.num_triangles(); ++t)
-    if (interior(tri, t) && before.count(key_of(tri, t))) ++kept;
-  stats.kept_fraction = before.empty() ? 0.0 : static_cast<double>(kept) / static_cast<double>(before.size());
+  if (options.count_kept) {
+    // Kept: a triangle of the new mesh with the same three vertices, at the same positions, as a
+    // triangle of the old mesh; counted over the new mesh's triangles.
+    std::int64_t kept = 0, total = 0;
+    for (Index t = 0; t < tri.num_triangles(); ++t) {
+      if (!interior(tri, t)) continue;
+      ++total;
+      const Index* v = &tri.tri2vert[3 * t];
+      bool same = v[0] < old_vertices && v[1] < old_vertices && v[2] < old_vertices;
+      for (int k = 0; k < 3 && same; ++k) same = tri.points[v[k]] == old_points[v[k]];
+      if (same && before.count(key_of(tri, t))) ++kept;
+    }
+    stats.kept_fraction = total == 0 ? 0.0 : static_cast<double>(kept) / static_cast<double>(total);
+  }
   if (vertex_status) {
     vertex_status->assign(tri.points.size(), 0);
     for (Index v = 0; v < tri.num_vertices(); ++v)

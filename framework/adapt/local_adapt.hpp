@@ -24,7 +24,13 @@ struct AdaptOptions {
   double coarsen_factor = 1.6;  // remove a vertex whose edges are all shorter than h / factor
   double split_factor = 1.1;    // split a boundary edge longer than factor * h (< 2 / sqrt 3)
   int coarsen_sweeps = 4;
+  // Hysteresis of the refinement: an existing triangle stays accepted while rho < keep_delta * f
+  // (the paper's delta = 1.5), a new one while rho < mesher.delta (1.3).
+  double keep_delta = 1.5;
   bool coarsen_boundary = true;  // also remove boundary vertices (along their curve)
+  // Smoothing also moves the kept vertices next to new ones (better shapes where the refined region
+  // meets the kept one, fewer triangles carried over).
+  bool smooth_kept_neighbours = true;
   bool count_kept = true;        // compute AdaptStats::kept_fraction (a hash set of the old triangles)
 };
 
@@ -33,7 +39,9 @@ struct AdaptStats {
   std::int64_t boundary_removed = 0; // boundary vertices removed along their curve
   std::int64_t boundary_splits = 0;  // boundary points inserted
   std::int64_t inserted = 0;         // interior points inserted by the front
-  double kept_fraction = 0;          // triangles of the old mesh present unchanged (if count_kept)
+  // If count_kept: the fraction of the new mesh's triangles that are old triangles carried over
+  // unchanged (the same three vertices at the same positions).
+  double kept_fraction = 0;
   double seconds = 0;
   // wall seconds of the steps: coarsening, boundary splits and classification, the front, smoothing
   double seconds_coarsen = 0, seconds_boundary = 0, seconds_front = 0, seconds_smooth = 0;

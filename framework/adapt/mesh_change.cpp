@@ -66,7 +66,7 @@ MeshChange compare_meshes(const Mesh2& old_mesh, const Mesh2& new_mesh) {
     same += new_tris.count(k) ? 1 : 0;
   }
   c.kept_triangle_fraction =
-      old_mesh.num_triangles() > 0 ? static_cast<double>(same) / old_mesh.num_triangles() : 0.0;
+      new_mesh.num_triangles() > 0 ? static_cast<double>(same) / new_mesh.num_triangles() : 0.0;
   return c;
 }
 

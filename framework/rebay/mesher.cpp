@@ -28,8 +28,9 @@ enum class Status : std::uint8_t { kUnset, kExterior, kAccepted, kActive, kWaiti
 
 class Generator {
  public:
-  Generator(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options, MesherStats& stats)
-      : mesh_(mesh), tri_(mesh.tri), size_(size), options_(options), stats_(stats), inserter_(tri_) {
+  Generator(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options, MesherStats& stats,
+            const InitialClassification& initial = {})
+      : mesh_(mesh), tri_(mesh.tri), size_(size), options_(options), stats_(stats), initial_(initial), inserter_(tri_) {
     rule_ = options.protection == BoundaryProtection::kConstrainedCavity ? CavityRule::kStopAtConstraints
                                                                          : CavityRule::kRejectExterior;
   }
@@ -184,10 +185,14 @@ class Generator {
     // Section 6, step 3: classify the boundary triangulation's internal triangles.
     for (Index t = 0; t < tri_.num_triangles(); ++t) {
       if (!interior(t)) continue;
+      if (initial_.accepted && (*initial_.accepted)[t]) {
+        status_[t] = Status::kAccepted;
+        continue;
+      }
       const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
-      const double rho = circumradius(a, b, c), f_c = f((a + b + c) / 3.0);
+      const double rho = circumradius(a, b, c), f_c = initial_.f ? (*initial_.f)[t] : f((a + b + c) / 3.0);
       set_size(t, rho, f_c);
-      status_[t] = rho < options_.delta * f_c ? Status::kAccepted : Status::kWaiting;
+      status_[t] = !initial_.accepted && rho < options_.delta * f_c ? Status::kAccepted : Status::kWaiting;
     }
     for (Index t = 0; t < tri_.num_triangles(); ++t) update_activity(t);
 
@@ -240,6 +245,7 @@ class Generator {
   const SizeField& size_;
   const MesherOptions& options_;
   MesherStats& stats_;
+  InitialClassification initial_;
   BowyerWatson inserter_;
   CavityRule rule_;
   std::vector<Status> status_;
@@ -260,11 +266,11 @@ namespace {
 // calls generate_interior on a mesh whose vertex ids it keeps track of, so only generate_mesh
 // renumbers.
 MesherStats interior_points(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options,
-                            bool renumber) {
+                            bool renumber, const InitialClassification& initial = {}) {
   MesherStats stats;
   const Index first_interior = mesh.tri.num_vertices();
   const auto t0 = Clock::now();
-  Generator(mesh, size, options, stats).run();
+  Generator(mesh, size, options, stats, initial).run();
   if (renumber) renumber_for_locality(mesh, first_interior);
   stats.seconds_insert = seconds_since(t0);
   if (options.smoothing_passes > 0) {
@@ -279,8 +285,9 @@ MesherStats interior_points(PlanarMesh& mesh, const SizeField& size, const Meshe
 
 }  // namespace
 
-MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options) {
-  return interior_points(mesh, size, options, false);
+MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options,
+                              const InitialClassification& initial) {
+  return interior_points(mesh, size, options, false, initial);
 }
 
 PlanarMesh generate_mesh(const Domain& domain, const SizeField& size, const MesherOptions& options,

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "delaunay/bowyer_watson.hpp"
 #include "mesh/domain.hpp"
@@ -65,8 +66,17 @@ struct MesherStats {
   double seconds_boundary = 0, seconds_insert = 0, seconds_smooth = 0;
 };
 
+// For the adaptive loop (adapt/local_adapt.hpp): method 2's classification of the existing
+// interior triangles (section 6, step 3) given per triangle slot instead of computed from f at the
+// centroid: accepted[t] != 0 accepts t; otherwise f[t] (the prescribed circumradius) sets its key.
+struct InitialClassification {
+  const std::vector<std::uint8_t>* accepted = nullptr;
+  const std::vector<double>* f = nullptr;
+};
+
 // Runs the chosen generator on the boundary triangulation `mesh` in place.
-MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options);
+MesherStats generate_interior(PlanarMesh& mesh, const SizeField& size, const MesherOptions& options,
+                              const InitialClassification& initial = {});
 
 // Domain -> boundary discretisation -> boundary triangulation -> interior points -> smoothing.
 PlanarMesh generate_mesh(const Domain& domain, const SizeField& size, const MesherOptions& options,

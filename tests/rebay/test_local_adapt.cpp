@@ -46,13 +46,15 @@ TEST(LocalAdapt, SameSizeKeepsAlmostEverything) {
 TEST(LocalAdapt, RefinesLocallyAndKeepsTheRest) {
   const UniformSizeField h(0.05);
   PlanarMesh mesh = ellipse_mesh(h);
+  const Index triangles_before = to_mesh2(mesh).num_triangles();
   const BlobField target(Vec2(-1.0, 0.2), 0.3, 0.0125, 0.05);
   std::vector<std::uint8_t> status;
   const AdaptStats s = adapt_mesh(mesh, target, AdaptOptions{}, &status);
   testing::expect_valid_conforming(mesh);
   EXPECT_GT(s.inserted, 500);
-  EXPECT_GE(s.kept_fraction, 0.70);
   const Mesh2 m = to_mesh2(mesh);
+  // kept_fraction is over the new mesh; at least 70% of the old triangles carried over unchanged.
+  EXPECT_GE(s.kept_fraction * m.num_triangles(), 0.70 * triangles_before);
   const QualityReport q = measure_quality(m, &target);
   EXPECT_GE(q.fraction_sigma_095, 0.85);
   EXPECT_GE(q.edge_ratio_within, 0.90);
