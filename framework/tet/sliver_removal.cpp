@@ -327,10 +327,11 @@ class Improver {
   }
 
   // ---- relocation ----
-  // The smallest dihedral angle over the interior tetrahedra of v's star with v at x, or -1 if a
-  // real tetrahedron of the star would not be strictly positive.
-  double star_quality(Index v, const Vec3& x) const {
-    double worst_cosine = -1;
+  // Calls visit(c) with the corners c[4] of each interior tetrahedron of v's star, v moved to x, until
+  // visit returns false. Returns false if a real (non-ghost) tetrahedron of the star met on the way
+  // would not be strictly positive.
+  template <class Visit>
+  bool visit_moved_star(Index v, const Vec3& x, Visit visit) const {
     const std::vector<Vec3>& p = tet_.points;
     for (Index t : star_) {
       if (tet_.is_ghost(t)) continue;
@@ -339,10 +340,21 @@ class Improver {
         const Index w = tet_.tet2vert[4 * t + s];
         c[s] = w == v ? &x : &p[w];
       }
-      if (orient3d(*c[0], *c[1], *c[2], *c[3]) <= 0) return -1;
-      if (tet_.is_interior(t)) worst_cosine = std::max(worst_cosine, tet_min_dihedral_cosine(*c[0], *c[1], *c[2], *c[3]));
+      if (orient3d(*c[0], *c[1], *c[2], *c[3]) <= 0) return false;
+      if (tet_.is_interior(t) && !visit(c)) return true;
     }
-    return std::acos(std::min(worst_cosine, 1.0)) * (180.0 / M_PI);
+    return true;
+  }
+
+  // The smallest dihedral angle over the interior tetrahedra of v's star with v at x, or -1 if a
+  // real tetrahedron of the star would not be strictly positive.
+  double star_quality(Index v, const Vec3& x) const {
+    double worst_cosine = -1;
+    const bool valid = visit_moved_star(v, x, [&](const Vec3* const* c) {
+      worst_cosine = std::max(worst_cosine, tet_min_dihedral_cosine(*c[0], *c[1], *c[2], *c[3]));
+      return true;
+    });
+    return valid ? std::acos(std::min(worst_cosine, 1.0)) * (180.0 / M_PI) : -1;
   }
 
   // The smallest sigma over the interior tetrahedra of v's star with v at x, or -1 if a real
@@ -350,19 +362,11 @@ class Improver {
   // caller only asks whether the smallest exceeds floor).
   double star_sigma(Index v, const Vec3& x, double floor) const {
     double q = 1;
-    const std::vector<Vec3>& p = tet_.points;
-    for (Index t : star_) {
-      if (tet_.is_ghost(t)) continue;
-      const Vec3* c[4];
-      for (int s = 0; s < 4; ++s) {
-        const Index w = tet_.tet2vert[4 * t + s];
-        c[s] = w == v ? &x : &p[w];
-      }
-      if (orient3d(*c[0], *c[1], *c[2], *c[3]) <= 0) return -1;
-      if (tet_.is_interior(t)) q = std::min(q, tet_sigma(*c[0], *c[1], *c[2], *c[3]));
-      if (q <= floor) return q;
-    }
-    return q;
+    const bool valid = visit_moved_star(v, x, [&](const Vec3* const* c) {
+      q = std::min(q, tet_sigma(*c[0], *c[1], *c[2], *c[3]));
+      return q > floor;
+    });
+    return valid ? q : -1;
   }
 
   Vec3 constrain(Index v, Vec3 x) const {
