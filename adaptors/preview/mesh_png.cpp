@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "preview/png_canvas.hpp"
 
 namespace rebay {
 
@@ -41,51 +41,43 @@ void write_mesh_png(const std::filesystem::path& path, const Mesh2& mesh, const 
   auto X = [&](const Vec2& p) { return ox + scale * (p.x() - lo.x()); };
   auto Y = [&](const Vec2& p) { return height - (oy + scale * (p.y() - lo.y())); };
 
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  double fmin = 0, fmax = 1;
-  if (options.point_field) {
-    const auto [mn, mx] = std::minmax_element(options.point_field->begin(), options.point_field->end());
-    fmin = *mn, fmax = *mx > *mn ? *mx : *mn + 1;
-  }
-  const double line = std::clamp(0.6 * std::sqrt(static_cast<double>(width) * height / std::max<Index>(mesh.num_triangles(), 1)) / 12.0, 0.15, 1.0);
-  for (Index t = 0; t < mesh.num_triangles(); ++t) {
-    const Index* v = &mesh.tri2vert[3 * t];
-    cairo_move_to(cr, X(mesh.points[v[0]]), Y(mesh.points[v[0]]));
-    cairo_line_to(cr, X(mesh.points[v[1]]), Y(mesh.points[v[1]]));
-    cairo_line_to(cr, X(mesh.points[v[2]]), Y(mesh.points[v[2]]));
-    cairo_close_path(cr);
+  write_png_canvas(path, width, height, [&](cairo_t* cr) {
+    double fmin = 0, fmax = 1;
     if (options.point_field) {
-      const auto& f = *options.point_field;
-      const double mean = (f[v[0]] + f[v[1]] + f[v[2]]) / 3.0;
-      double r, g, b;
-      colour_map((mean - fmin) / (fmax - fmin), r, g, b);
-      cairo_set_source_rgb(cr, r, g, b);
-      cairo_fill_preserve(cr);
+      const auto [mn, mx] = std::minmax_element(options.point_field->begin(), options.point_field->end());
+      fmin = *mn, fmax = *mx > *mn ? *mx : *mn + 1;
     }
-    if (options.edges) {
-      cairo_set_source_rgba(cr, 0.1, 0.1, 0.1, options.point_field ? 0.5 : 0.9);
-      cairo_set_line_width(cr, line);
-      cairo_stroke(cr);
-    } else {
-      cairo_new_path(cr);
+    const double line = std::clamp(0.6 * std::sqrt(static_cast<double>(width) * height / std::max<Index>(mesh.num_triangles(), 1)) / 12.0, 0.15, 1.0);
+    for (Index t = 0; t < mesh.num_triangles(); ++t) {
+      const Index* v = &mesh.tri2vert[3 * t];
+      cairo_move_to(cr, X(mesh.points[v[0]]), Y(mesh.points[v[0]]));
+      cairo_line_to(cr, X(mesh.points[v[1]]), Y(mesh.points[v[1]]));
+      cairo_line_to(cr, X(mesh.points[v[2]]), Y(mesh.points[v[2]]));
+      cairo_close_path(cr);
+      if (options.point_field) {
+        const auto& f = *options.point_field;
+        const double mean = (f[v[0]] + f[v[1]] + f[v[2]]) / 3.0;
+        double r, g, b;
+        colour_map((mean - fmin) / (fmax - fmin), r, g, b);
+        cairo_set_source_rgb(cr, r, g, b);
+        cairo_fill_preserve(cr);
+      }
+      if (options.edges) {
+        cairo_set_source_rgba(cr, 0.1, 0.1, 0.1, options.point_field ? 0.5 : 0.9);
+        cairo_set_line_width(cr, line);
+        cairo_stroke(cr);
+      } else {
+        cairo_new_path(cr);
+      }
     }
-  }
-  if (!options.title.empty()) {
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, std::max(12.0, width / 60.0));
-    cairo_move_to(cr, 10, std::max(16.0, width / 50.0));
-    cairo_show_text(cr, options.title.c_str());
-  }
-  cairo_destroy(cr);
-  atomic_write(path, [&](const std::filesystem::path& tmp) {
-    const cairo_status_t status = cairo_surface_write_to_png(surface, tmp.c_str());
-    REBAY_CHECK(status == CAIRO_STATUS_SUCCESS, path.string() << ": cannot write PNG: " << cairo_status_to_string(status));
+    if (!options.title.empty()) {
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+      cairo_set_font_size(cr, std::max(12.0, width / 60.0));
+      cairo_move_to(cr, 10, std::max(16.0, width / 50.0));
+      cairo_show_text(cr, options.title.c_str());
+    }
   });
-  cairo_surface_destroy(surface);
 }
 
 }  // namespace rebay
