@@ -177,7 +177,14 @@ void AdaptiveRun::make_initial_mesh() {
   const double cpu0 = thread_cpu_seconds();
   SizeFieldPtr size = create_size_field(config_.size, context_, registry_);
   initial_size_ = size;
-  check_predicted_cell_count(*size, *context_.domain_box, domain_polygons(config_.domain), 2.0 * config_.adaptation.max_points);
+  try {
+    check_predicted_cell_count(*size, *context_.domain_box, domain_polygons(config_.domain),
+                               2.0 * config_.adaptation.max_points);
+  } catch (const Error& e) {
+    REBAY_FAIL(config_.file.string() << ": [size], the first mesh: " << e.what()
+                                     << " (`rebay run` allows 2 x adaptation.max_points triangles: raise "
+                                        "adaptation.max_points)");
+  }
   PlanarMesh planar = generate_mesh(config_.domain, *size, config_.mesher);
   set_mesh(std::move(planar), std::move(size), seconds_since(t0));
   record_.mesh_cpu_seconds = record_.regenerate_cpu_seconds = thread_cpu_seconds() - cpu0;
@@ -545,8 +552,17 @@ void AdaptiveRun::resume_from_outputs() {
 
 int run_adaptive(const RunArgs& args) {
   install_interrupt_handler();
-  AdaptiveRun run(load_case(args.input, args.overrides), args);
-  return run.run();
+  CaseConfig config = load_case(args.input, args.overrides);
+  // Errors of the run (geometry, size fields, max_points, a diverging solve) name the case file.
+  const std::string file = config.file.string();
+  try {
+    AdaptiveRun run(std::move(config), args);
+    return run.run();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (what.find(file) != std::string::npos) throw;
+    throw Error(file + ": " + what);
+  }
 }
 
 }  // namespace rebay::app

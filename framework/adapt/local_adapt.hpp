@@ -1,15 +1,22 @@
 // Local re-insertion (issue 6): the next mesh of the adaptive loop comes from the current
-// triangulation, not from scratch.
+// triangulation, not from scratch, at a cost of a few cheap passes over the mesh plus work
+// proportional to what changes.
+//   0. the new target h is evaluated once per vertex and cached (a nodal field answers at its own
+//      nodes without a search); every step below reads the cache;
 //   1. coarsen: interior vertices whose edges are all shorter than h_new / coarsen_factor are removed
 //      (Delaunay vertex removal, an independent set per sweep);
 //      boundary vertices whose edges are that short are removed along their curve (the two edges
 //      at the vertex merge into one on the same curve piece; corners and piece ends stay);
 //   2. boundary: boundary edges longer than split_factor * h_new are split on their curve;
-//   3. refine: every interior triangle is classified against the new size field; triangles that fit
-//      stay accepted and untouched, the others return to non-accepted, and method 2's front
-//      (paper section 6) resumes from the accepted ones around them;
-//   4. smoothing (section 7.1) of the vertices the cycle added or whose star changed.
-// Vertex ids of kept vertices do not change; removed vertices are left isolated.
+//   3. refine: every interior triangle is classified from the cached sizes (f of the mean of its
+//      vertices' h); one with rho < keep_delta * f stays accepted and untouched (hysteresis: the
+//      paper's delta = 1.5 for existing triangles, mesher.delta for new ones), the others return to
+//      non-accepted, and method 2's front (paper section 6) resumes from the accepted ones;
+//   4. smoothing (section 7.1) of the new vertices, the kept ones next to them and those whose star
+//      lost a vertex, with Delaunay flips only around them; no other vertex moves.
+// Vertex ids of kept vertices do not change; removed vertices are left isolated. Kept triangles
+// (AdaptStats::kept_fraction): triangles of the new mesh with the same three vertices at the same
+// positions as a triangle of the old mesh, over the new mesh's triangles.
 #pragma once
 
 #include <cstdint>

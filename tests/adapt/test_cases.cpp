@@ -283,6 +283,16 @@ TEST(Commands, ResumeContinuesFromTheLastCycle) {
   EXPECT_LT(h.at(2, "iterations"), h.at(0, "iterations") + 20);
 }
 
+TEST(Commands, RunErrorsNameTheCaseFile) {
+  // The first mesh would exceed max_points (a size-field error raised while meshing): the message
+  // names the case file, as `rebay mesh` and `rebay solve` do.
+  const std::filesystem::path dir = testing::fresh_directory("run_error");
+  const testing::CommandResult r = testing::run_rebay("run " + (kCases / "naca0012").string() + " -o " + dir.string() +
+                                                      " --set adaptation.max_points=100");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find((kCases / "naca0012" / "case.toml").string()), std::string::npos) << r.output;
+}
+
 // output.formats: every cycle is also written for SU2 and Gmsh, with the VTU's mesh and markers.
 TEST(Commands, RunWritesTheCaseFormatsPerCycle) {
   const std::filesystem::path dir = testing::fresh_directory("run_formats");

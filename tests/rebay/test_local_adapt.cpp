@@ -65,6 +65,51 @@ TEST(LocalAdapt, RefinesLocallyAndKeepsTheRest) {
     }
 }
 
+// The blob field with every size scaled by 1 + amplitude * sin(3x) cos(2y).
+class Perturbed final : public SizeField {
+ public:
+  Perturbed(const SizeField& base, double amplitude) : base_(base), amplitude_(amplitude) {}
+  double size(const Vec2& x) const override {
+    return base_.size(x) * (1.0 + amplitude_ * std::sin(3.0 * x.x()) * std::cos(2.0 * x.y()));
+  }
+  std::string name() const override { return "perturbed"; }
+
+ private:
+  const SizeField& base_;
+  double amplitude_;
+};
+
+TEST(LocalAdapt, AChangeOfLessThanTenPercentOverMostOfTheDomainKeepsSeventyPercent) {
+  // Issue 6, locality: two late cycles in which the refined blob drifts (the target changes by far
+  // more than 10% there) and the rest changes by up to 8%. At least 70% of the new mesh's triangles
+  // are old ones carried over unchanged (the same three vertices at the same positions), and the
+  // mesh stays valid and well shaped.
+  const BlobField first(Vec2(-1.0, 0.2), 0.3, 0.015, 0.06);
+  PlanarMesh mesh = ellipse_mesh(first);
+  const SizeField* previous = &first;
+  const BlobField second(Vec2(-0.9, 0.2), 0.3, 0.015, 0.06), third(Vec2(-0.85, 0.2), 0.3, 0.015, 0.06);
+  const Perturbed targets[2] = {Perturbed(second, 0.08), Perturbed(third, -0.08)};
+  for (const Perturbed& target : targets) {
+    std::size_t within = 0, live = 0;
+    for (Index v = 0; v < mesh.tri.num_vertices(); ++v) {
+      if (mesh.tri.vert2tri.size() == mesh.tri.points.size() && mesh.tri.vert2tri[v] == kNone) continue;
+      const Vec2& x = mesh.tri.points[v];
+      ++live;
+      within += std::fabs(target.size(x) / previous->size(x) - 1.0) < 0.1 ? 1u : 0u;
+    }
+    ASSERT_GT(static_cast<double>(within), 0.6 * static_cast<double>(live));  // the premise holds
+    ASSERT_LT(static_cast<double>(within), 0.9 * static_cast<double>(live));  // and the blob moved
+    const AdaptStats s = adapt_mesh(mesh, target, AdaptOptions{});
+    testing::expect_valid_conforming(mesh);
+    EXPECT_GT(s.inserted + s.removed, 50);  // something changed
+    EXPECT_GE(s.kept_fraction, 0.70);
+    const QualityReport q = measure_quality(to_mesh2(mesh), &target);
+    EXPECT_GE(q.edge_ratio_within, 0.85);
+    EXPECT_GT(q.min_angle_deg, 15.0);
+    previous = &target;
+  }
+}
+
 TEST(LocalAdapt, CoarsensWhereTheMeshIsTooFine) {
   const UniformSizeField fine(0.025);
   PlanarMesh mesh = ellipse_mesh(fine);
