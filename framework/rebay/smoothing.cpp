@@ -1,9 +1,33 @@
 #include "rebay/smoothing.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "delaunay/edge_flip.hpp"
 #include "geometry/predicates.hpp"
+#include "geometry/triangle_geometry.hpp"
 
 namespace rebay {
+
+namespace {
+
+// A sweep's move is undone where it makes a triangle's smallest angle smaller than this (degrees)
+// and than it was, and its sigma worse too. Without the guard plain Laplacian smoothing now and
+// then squeezes a triangle at an irregular vertex to 25-27 degrees on ellipse_uniform (sizes
+// h = 0.018 ... 0.030, both front orders); with it none is below 32 degrees (docs/mesher.md).
+constexpr double kGuardAngle = 30.0;
+
+// sin^2 of the smallest angle of triangle abc: 4 A^2 / (l1^2 l2^2) with l1, l2 its two longest
+// edges (the smallest angle is opposite the shortest edge, and sin = 2 A / (l1 l2) there).
+double sin2_min_angle(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double la = (b - c).squaredNorm(), lb = (c - a).squaredNorm(), lc = (a - b).squaredNorm();
+  const double twice_area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  const double shortest = std::min({la, lb, lc});
+  const double product = la * lb * lc / shortest;
+  return product > 0 ? twice_area * twice_area / product : 0.0;
+}
+
+}  // namespace
 
 // Each sweep is a Jacobi update done as two passes over the triangle arrays (no star walks, so the
 // memory access is sequential): accumulate every interior vertex's neighbours, move all vertices at
@@ -23,6 +47,7 @@ SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip,
   std::vector<Vec2> old(static_cast<std::size_t>(nv));
   std::vector<std::uint8_t> moved(static_cast<std::size_t>(nv));
   auto interior = [&](Index t) { return tri.is_real(t) && !tri.is_exterior(t); };
+  const double guard = std::pow(std::sin(kGuardAngle * M_PI / 180.0), 2);
   for (int pass = 0; pass < passes; ++pass) {
     std::fill(sum.begin(), sum.end(), Vec2::Zero());
     std::fill(count.begin(), count.end(), 0);
@@ -44,14 +69,22 @@ SmoothingResult laplacian_smooth(PlanarMesh& mesh, int passes, bool flip,
       tri.points[v] = target;
       moved[v] = 1;
     }
-    // Undo moves around inverted or flat triangles until every interior triangle is strictly CCW.
+    // Undo moves around inverted or flat triangles until every interior triangle is strictly CCW,
+    // and around triangles the sweep made worse by both measures while below kGuardAngle.
     for (bool changed = true; changed;) {
       changed = false;
       for (Index t = 0; t < nt; ++t) {
         if (!interior(t)) continue;
         const Index* v = &tri.tri2vert[3 * t];
         if (!(moved[v[0]] || moved[v[1]] || moved[v[2]])) continue;
-        if (orient2d(tri.points[v[0]], tri.points[v[1]], tri.points[v[2]]) > 0) continue;
+        const Vec2 &a = tri.points[v[0]], &b = tri.points[v[1]], &c = tri.points[v[2]];
+        if (orient2d(a, b, c) > 0) {
+          const double now = sin2_min_angle(a, b, c);
+          if (now >= guard) continue;
+          auto before = [&](Index u) -> const Vec2& { return moved[u] ? old[u] : tri.points[u]; };
+          const Vec2 &a0 = before(v[0]), &b0 = before(v[1]), &c0 = before(v[2]);
+          if (now >= sin2_min_angle(a0, b0, c0) || sigma_quality(a, b, c) >= sigma_quality(a0, b0, c0)) continue;
+        }
         for (int k = 0; k < 3; ++k) {
           if (moved[v[k]]) {
             tri.points[v[k]] = old[v[k]];

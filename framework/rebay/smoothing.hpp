@@ -1,7 +1,8 @@
 // Laplacian smoothing (paper section 7.1: "slightly repositioning all mesh points using a standard
-// mesh smoothing"): each interior vertex moves to the mean of its neighbours, but only if no
-// triangle of its star would turn (exact orient2d); otherwise it tries half the move, then stays.
-// Boundary vertices do not move, so they stay on their curves.
+// mesh smoothing"): each interior vertex moves to the mean of its neighbours, unless a triangle of
+// its star would turn (exact orient2d), or would get a smaller smallest angle (below 30 degrees)
+// and a smaller sigma than before; then it stays. Boundary vertices do not move, so they stay on
+// their curves.
 #pragma once
 
 #include <cstdint>
