@@ -19,8 +19,15 @@ inline Vec2 circumcentre(const Vec2& a, const Vec2& b, const Vec2& c) {
   return Vec2(a.x() + (cy * b2 - by * c2) / d, a.y() + (bx * c2 - cx * b2) / d);
 }
 
+// The circumcentre relative to a, without adding a back and subtracting it again (the round trip
+// through circumcentre() costs a dependent store and reload in the mesher's inner loop).
 inline double circumradius(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (circumcentre(a, b, c) - a).norm();
+  const double bx = b.x() - a.x(), by = b.y() - a.y();
+  const double cx = c.x() - a.x(), cy = c.y() - a.y();
+  const double d = 2.0 * (bx * cy - by * cx);
+  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  const double ux = cy * b2 - by * c2, uy = bx * c2 - cx * b2;
+  return std::sqrt(ux * ux + uy * uy) / std::fabs(d);
 }
 
 inline double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
