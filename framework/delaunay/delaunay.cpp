@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "delaunay/spatial_sort.hpp"
+#include "geometry/bounded_predicates.hpp"
 #include "geometry/predicates.hpp"
 
 namespace rebay {
@@ -89,6 +90,21 @@ void make_initial_triangle(Triangulation& tri, Index a, Index b, Index c) {
   tri.set_triangle(g2, b, a, kInfinite, g1, g0, t);  // outside edge (a, b)
 }
 
+// The predicates of the inner loop: predicates.hpp's in general, bounded_predicates.hpp's cheaper
+// filter when every coordinate is tame (the usual case). Both give exact signs.
+struct GeneralPredicates {
+  static int orient(const double* a, const double* b, const double* c) { return orient2d(a, b, c); }
+  static int incircle(const double* a, const double* b, const double* c, const double* d) {
+    return rebay::incircle(a, b, c, d);
+  }
+};
+struct TamePredicates {
+  static int orient(const double* a, const double* b, const double* c) { return orient2d_tame(a, b, c); }
+  static int incircle(const double* a, const double* b, const double* c, const double* d) {
+    return incircle_tame(a, b, c, d);
+  }
+};
+
 // Bowyer-Watson insertion (paper section 3) specialised for triangulating a point set. The
 // triangulation is exactly Delaunay after every insertion (exact predicates), which allows:
 //   * a plain visibility walk: on a Delaunay triangulation it terminates with any choice of exit
@@ -99,11 +115,38 @@ void make_initial_triangle(Triangulation& tri, Index a, Index b, Index c) {
 //     the boundary edges as one CCW loop, in order: the star's neighbours are the loop's neighbours;
 //   * a cavity of c triangles has c + 2 boundary edges: the star reuses the c slots and appends 2,
 //     so slots are allocated in insertion (spatial) order.
+// While inserting, tri2tri holds neighbour *edges*: 4 n + j for the neighbour n whose edge j faces
+// back. A step across an edge then knows the edge it entered by without reading the neighbour's
+// row, which takes a load off the critical path of both the walk and the cavity search;
+// finish() turns the entries back into triangle ids. The arrays are sized for the final triangle
+// count up front and used through raw pointers.
 // The general BowyerWatson (constraints, rules, free lists) is in bowyer_watson.hpp.
+template <class Pred>
 class DelaunayInserter {
  public:
-  explicit DelaunayInserter(Triangulation& tri) : tri_(tri) {
-    cavity_.reserve(64), boundary_.reserve(64), stack_.reserve(64);
+  // tri holds the first triangle and its ghosts (4 slots, plain neighbour ids) and has room for
+  // `capacity` slots.
+  DelaunayInserter(Triangulation& tri, Index used, Index capacity)
+      : P_(tri.points.data()->data()), V_(tri.tri2vert.data()), N_(tri.tri2tri.data()),
+        used_(used), capacity_(capacity) {
+    REBAY_CHECK(capacity <= (Index{1} << 29), "Delaunay: " << capacity / 2
+                                                  << " points are more than the 32-bit edge ids allow (at most "
+                                                  << (Index{1} << 28) << ")");
+    for (Index t = 0; t < used; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const Index n = N_[3 * t + k];
+        int j = 0;
+        while (N_[3 * n + j] != t) ++j;
+        edge_[3 * t + k] = 4 * n + j;
+      }
+    for (Index i = 0; i < 3 * used; ++i) N_[i] = edge_[i];
+    grow(64);
+  }
+
+  // The used slot count; tri2tri back to triangle ids.
+  Index finish() {
+    for (std::size_t i = 0, m = 3 * static_cast<std::size_t>(used_); i < m; ++i) N_[i] >>= 2;
+    return used_;
   }
 
   // Inserts vertex v with the walk starting at the last star; returns kNone, or the vertex that v
@@ -111,7 +154,7 @@ class DelaunayInserter {
   Index insert(Index v) {
     const double* p = point(v);
     const Index t = locate(p, hint_);
-    const Index* tv = &tri_.tri2vert[3 * static_cast<std::size_t>(t)];
+    const Index* tv = V_ + 3 * t;
     for (int k = 0; k < 3; ++k) {
       if (tv[k] >= 0 && point(tv[k])[0] == p[0] && point(tv[k])[1] == p[1]) return tv[k];
     }
@@ -121,43 +164,52 @@ class DelaunayInserter {
   }
 
  private:
-  static constexpr int kNext3[3] = {1, 2, 0};  // next3() as a table: no branch
+  static constexpr Index kNext3[3] = {1, 2, 0};  // next3() as a table: no branch
   struct Edge {
     Index a, b;     // in the cavity's CCW order
-    Index outside;  // the kept triangle across the edge
-    int outside_slot;
+    Index outside;  // the kept triangle's edge across it, 4 n + j
+  };
+  struct Pending {
+    Index t, k;
+    bool conflict;  // is the triangle across edge k of t in conflict?
   };
 
-  const double* point(Index v) const { return tri_.points[static_cast<std::size_t>(v)].data(); }
+  const double* point(Index v) const { return P_ + 2 * static_cast<std::ptrdiff_t>(v); }
+
+  // Scratch for cavities of up to n triangles (a cavity can hold any number of them).
+  void grow(std::size_t n) {
+    cavity_.resize(n + 3), boundary_.resize(n + 3), stack_.resize(n + 3);
+    scratch_ = n;
+  }
 
   // A live triangle containing p (closed), or the ghost whose hull edge p lies strictly beyond.
+  // Edges are tried in slot order, the one entered by skipped.
   Index locate(const double* p, Index t) const {
-    const Index* V = tri_.tri2vert.data();
-    const Index* N = tri_.tri2tri.data();
-    if (V[3 * t + 2] == kInfinite) t = N[3 * t + 2];
-    Index from = kNone;
+    const Index* V = V_;
+    const Index* N = N_;
+    Index from = 3;  // no edge: the first step tries all three
+    if (V[3 * t + 2] == kInfinite) t = N[3 * t + 2] >> 2;
     // The step cap only guards against a corrupted structure.
-    for (std::int64_t step = 0, cap = 16 + 4 * std::int64_t{tri_.num_triangles()}; step < cap; ++step) {
+    for (std::int64_t step = 0, cap = 16 + 4 * std::int64_t{used_}; step < cap; ++step) {
       const Index* v = V + 3 * t;
       if (v[2] == kInfinite) return t;
       const Index* n = N + 3 * t;
       // The next triangle is one of the neighbours: start loading their vertices now.
-      for (int k = 0; k < 3; ++k) __builtin_prefetch(V + 3 * n[k]);
+      for (int k = 0; k < 3; ++k) __builtin_prefetch(V + 3 * (n[k] >> 2));
       const double* a = point(v[0]);
       const double* b = point(v[1]);
       const double* c = point(v[2]);
       Index next;
-      if (n[0] != from && orient2d(b, c, p) < 0) {
+      if (from != 0 && Pred::orient(b, c, p) < 0) {
         next = n[0];
-      } else if (n[1] != from && orient2d(c, a, p) < 0) {
+      } else if (from != 1 && Pred::orient(c, a, p) < 0) {
         next = n[1];
-      } else if (n[2] != from && orient2d(a, b, p) < 0) {
+      } else if (from != 2 && Pred::orient(a, b, p) < 0) {
         next = n[2];
       } else {
         return t;
       }
-      from = t;
-      t = next;
+      t = next >> 2, from = next & 3;
     }
     REBAY_FAIL("Delaunay: the walk did not terminate (corrupted triangulation?)");
   }
@@ -167,8 +219,9 @@ class DelaunayInserter {
   bool in_conflict(const Index* w, const double* p) const {
     const double* a = point(w[0]);
     const double* b = point(w[1]);
-    if (w[2] != kInfinite) return incircle(a, b, point(w[2]), p) > 0;
-    const int o = orient2d(a, b, p);
+    if (w[2] != kInfinite) [[likely]]
+      return Pred::incircle(a, b, point(w[2]), p) > 0;
+    const int o = Pred::orient(a, b, p);
     if (o != 0) return o > 0;
     auto less = [](const double* u, const double* q) {
       return u[0] < q[0] || (u[0] == q[0] && u[1] < q[1]);
@@ -177,80 +230,113 @@ class DelaunayInserter {
   }
 
   // The cavity of p grown from `seed` (which contains p, so is in conflict), boundary in CCW order.
+  // The two outward neighbours of a cavity triangle are tested together when it joins the cavity
+  // (independent work the processor overlaps), and the search then branches on known results.
   void find_cavity(const double* p, Index seed) {
-    const Index* V = tri_.tri2vert.data();
-    const Index* N = tri_.tri2tri.data();
-    cavity_.clear();
-    boundary_.clear();
-    stack_.clear();
-    for (int k = 0; k < 3; ++k) {
-      __builtin_prefetch(V + 3 * N[3 * seed + k]);
-      __builtin_prefetch(N + 3 * N[3 * seed + k]);
-    }
-    cavity_.push_back(seed);
-    stack_.push_back({seed, 2}), stack_.push_back({seed, 1}), stack_.push_back({seed, 0});
-    while (!stack_.empty()) {
-      const auto [t, k] = stack_.back();
-      stack_.pop_back();
-      const Index n = N[3 * t + k];
-      const Index* nn = N + 3 * n;
-      // t's slot in n, and the slots after it; without branches (they would be mispredicted).
-      const int j = (nn[1] == t) | ((nn[2] == t) << 1);
-      const int j1 = kNext3[j], j2 = kNext3[j1];
-      if (in_conflict(V + 3 * n, p)) {
-        // Its two other neighbours are tested next: start loading their rows.
-        for (const int i : {j1, j2}) {
-          __builtin_prefetch(V + 3 * nn[i]);
-          __builtin_prefetch(N + 3 * nn[i]);
-        }
-        cavity_.push_back(n);
-        stack_.push_back({n, j2});
-        stack_.push_back({n, j1});  // popped first: the CCW order
+    const Index* V = V_;
+    const Index* N = N_;
+    std::size_t nc = 1, nb = 0, ns = 3;
+    Index* cavity = cavity_.data();
+    Edge* boundary = boundary_.data();
+    Pending* stack = stack_.data();
+    cavity[0] = seed;
+    const Index* sn = N + 3 * seed;
+    const bool c0 = in_conflict(V + 3 * (sn[0] >> 2), p);
+    const bool c1 = in_conflict(V + 3 * (sn[1] >> 2), p);
+    const bool c2 = in_conflict(V + 3 * (sn[2] >> 2), p);
+    stack[0] = {seed, 2, c2}, stack[1] = {seed, 1, c1}, stack[2] = {seed, 0, c0};
+    while (ns != 0) {
+      if (nc + 2 > scratch_) [[unlikely]] {
+        grow(2 * scratch_);
+        cavity = cavity_.data(), boundary = boundary_.data(), stack = stack_.data();
+      }
+      const Pending top = stack[--ns];
+      const Index t = top.t, k = top.k;
+      const Index e = N[3 * t + k];
+      if (top.conflict) {
+        const Index n = e >> 2;
+        // Its two other edges are followed next (the one after the entry edge first: CCW order).
+        const Index j1 = kNext3[e & 3], j2 = kNext3[j1];
+        const Index* nn = N + 3 * n;
+        const bool d1 = in_conflict(V + 3 * (nn[j1] >> 2), p);
+        const bool d2 = in_conflict(V + 3 * (nn[j2] >> 2), p);
+        cavity[nc++] = n;
+        stack[ns++] = {n, j2, d2};
+        stack[ns++] = {n, j1, d1};
       } else {
-        const int k1 = kNext3[k];
-        boundary_.push_back({V[3 * t + k1], V[3 * t + kNext3[k1]], n, j});
+        const Index k1 = kNext3[k];
+        boundary[nb++] = {V[3 * t + k1], V[3 * t + kNext3[k1]], e};
       }
     }
+    num_cavity_ = nc;
+    num_boundary_ = nb;
   }
 
+  // The star of v over the cavity's boundary loop: triangle i is (a_i, b_i, v) with the slot of
+  // edge (a_i, b_i) at o_i = 2, or rotated so that kInfinite sits in slot 2 (o_i = 1 if a_i is
+  // infinite, 0 if b_i is); its edge (b_i, v) at o_i + 1 faces triangle i + 1's edge (v, a_{i+1})
+  // at o_{i+1} + 2 (slots mod 3).
   void retriangulate(Index v) {
-    const std::size_t m = boundary_.size();
-    REBAY_CHECK(m == cavity_.size() + 2,
-                "Delaunay: a cavity of " << cavity_.size() << " triangles has " << m << " boundary edges");
-    const Index first_new = tri_.num_triangles();
-    tri_.tri2vert.resize(tri_.tri2vert.size() + 6);
-    tri_.tri2tri.resize(tri_.tri2tri.size() + 6);
-    cavity_.push_back(first_new), cavity_.push_back(first_new + 1);
-    const Index* slot = cavity_.data();
-    Index* N = tri_.tri2tri.data();
+    const std::size_t m = num_boundary_;
+    REBAY_CHECK(m == num_cavity_ + 2,
+                "Delaunay: a cavity of " << num_cavity_ << " triangles has " << m << " boundary edges");
+    REBAY_CHECK(used_ + 2 <= capacity_, "Delaunay: more triangles than the point count allows");
+    Index* slot = cavity_.data();
+    slot[m - 2] = used_, slot[m - 1] = used_ + 1, slot[m] = slot[0];
+    used_ += 2;
+    Edge* boundary = boundary_.data();
+    boundary[m] = boundary[0];
+    Index* V = V_;
+    Index* N = N_;
+    auto out_slot = [](const Edge& e) -> Index {
+      return 2 - (e.a == kInfinite) - 2 * (e.b == kInfinite);
+    };
+    Index o_prev = out_slot(boundary[m - 1]);
+    Index o = out_slot(boundary[0]);
+    Index t_prev = slot[m - 1];
     for (std::size_t i = 0; i < m; ++i) {
-      const Edge& e = boundary_[i];
-      const Index t = slot[i];
-      const Index n_bv = slot[i + 1 == m ? 0 : i + 1];  // across (b, v)
-      const Index n_va = slot[i == 0 ? m - 1 : i - 1];  // across (v, a)
-      // (a, b, v); ghosts rotated so that the infinite vertex sits in slot 2.
-      if (e.a == kInfinite) {
-        tri_.set_triangle(t, e.b, v, e.a, n_va, e.outside, n_bv);
-      } else if (e.b == kInfinite) {
-        tri_.set_triangle(t, v, e.a, e.b, e.outside, n_bv, n_va);
-      } else {
-        tri_.set_triangle(t, e.a, e.b, v, n_bv, n_va, e.outside);
-      }
-      N[3 * e.outside + e.outside_slot] = t;
+      const Edge& e = boundary[i];
+      const Index t = slot[i], t_next = slot[i + 1];
+      const Index o_next = out_slot(boundary[i + 1]);
+      const Index o1 = kNext3[o], o2 = kNext3[o1];
+      Index* tv = V + 3 * t;
+      Index* tn = N + 3 * t;
+      tv[o] = v, tv[o1] = e.a, tv[o2] = e.b;
+      tn[o] = e.outside;
+      tn[o1] = 4 * t_next + kNext3[kNext3[o_next]];  // across (b, v)
+      tn[o2] = 4 * t_prev + kNext3[o_prev];          // across (v, a)
+      N[3 * (e.outside >> 2) + (e.outside & 3)] = 4 * t + o;
+      t_prev = t, o_prev = o, o = o_next;
     }
     hint_ = slot[0];
   }
 
-  struct Pending {
-    Index t;
-    int k;
-  };
-  Triangulation& tri_;
+  const double* P_;
+  Index* V_;
+  Index* N_;
+  Index used_, capacity_;
   Index hint_ = 0;
+  std::size_t scratch_ = 0, num_cavity_ = 0, num_boundary_ = 0;
+  Index edge_[12] = {};
   std::vector<Index> cavity_;
   std::vector<Edge> boundary_;
   std::vector<Pending> stack_;
 };
+
+template <class Pred>
+void insert_all(Triangulation& tri, Index i1, Index i2, const std::vector<Index>& order,
+                DelaunayResult& result) {
+  const Index n = tri.num_vertices();
+  DelaunayInserter<Pred> inserter(tri, 4, tri.num_triangles());
+  for (Index i = 1; i < n; ++i) {
+    if (i == i1 || i == i2) continue;
+    const Index other = inserter.insert(i);
+    if (other != kNone) result.duplicates.emplace_back(order[i], order[other]);
+  }
+  const Index used = inserter.finish();
+  tri.tri2vert.resize(3 * static_cast<std::size_t>(used));
+  tri.tri2tri.resize(3 * static_cast<std::size_t>(used));
+}
 
 }  // namespace
 
@@ -278,17 +364,21 @@ DelaunayResult delaunay_triangulate(std::vector<Vec2> points) {
     return result;
   }
 
-  // Euler: about 2n triangles with the ghosts.
-  tri.tri2vert.reserve(6 * static_cast<std::size_t>(n) + 16);
-  tri.tri2tri.reserve(6 * static_cast<std::size_t>(n) + 16);
+  // With the ghosts: 4 slots for the first triangle, 2 more per inserted point (a cavity of c
+  // triangles becomes a star of c + 2). Sized up front; trimmed to the used count at the end.
+  const std::size_t slots = 4 + 2 * static_cast<std::size_t>(n - 3);
+  tri.tri2vert.reserve(3 * slots);
+  tri.tri2tri.reserve(3 * slots);
   advise_huge_pages(tri.tri2vert);
   advise_huge_pages(tri.tri2tri);
   make_initial_triangle(tri, 0, i1, i2);
-  DelaunayInserter inserter(tri);
-  for (Index i = 1; i < n; ++i) {
-    if (i == i1 || i == i2) continue;
-    const Index other = inserter.insert(i);
-    if (other != kNone) result.duplicates.emplace_back(order[i], order[other]);
+  tri.tri2vert.resize(3 * slots);
+  tri.tri2tri.resize(3 * slots);
+  const double* coords = tri.points.data()->data();
+  if (tame_coordinates({coords, 2 * static_cast<std::size_t>(n)})) {
+    insert_all<TamePredicates>(tri, i1, i2, order, result);
+  } else {
+    insert_all<GeneralPredicates>(tri, i1, i2, order, result);
   }
   for (Index& v : tri.tri2vert)
     if (v >= 0) v = order[v];

@@ -31,6 +31,23 @@ struct TwoLevelTable {
 };
 constexpr TwoLevelTable kTwoLevels;
 
+// Four levels at a time: for (state, x bits 4, y bits 4) the 8-bit digit group and the next state
+// (bits 8-9), composed from the two-level table. The index is the same; the dependent chain of
+// table look-ups is half as long again.
+struct FourLevelTable {
+  std::uint16_t entry[4][256] = {};
+  constexpr FourLevelTable() {
+    for (unsigned state = 0; state < 4; ++state)
+      for (unsigned xy = 0; xy < 256; ++xy) {
+        const unsigned x = xy >> 4, y = xy & 15u;  // 4 bits each, high level first
+        const unsigned e1 = kTwoLevels.entry[state][((x >> 2) << 2) | (y >> 2)];
+        const unsigned e2 = kTwoLevels.entry[e1 >> 4][((x & 3u) << 2) | (y & 3u)];
+        entry[state][xy] = static_cast<std::uint16_t>(((e1 & 15u) << 4) | (e2 & 15u) | ((e2 >> 4) << 8));
+      }
+  }
+};
+constexpr FourLevelTable kFourLevels;
+
 }  // namespace
 
 std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int bits) {
@@ -42,6 +59,19 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int bits) {
     d = kDigit[state][quadrant];
     state = kNext[state][quadrant];
     --level;
+  }
+  if ((level + 1) % 4 == 2) {  // a pair, then groups of four
+    const unsigned xy = (((x >> (level - 1)) & 3u) << 2) | ((y >> (level - 1)) & 3u);
+    const unsigned e = kTwoLevels.entry[state][xy];
+    d = (d << 4) | (e & 15u);
+    state = e >> 4;
+    level -= 2;
+  }
+  for (; level > 2; level -= 4) {
+    const unsigned xy = (((x >> (level - 3)) & 15u) << 4) | ((y >> (level - 3)) & 15u);
+    const unsigned e = kFourLevels.entry[state][xy];
+    d = (d << 8) | (e & 255u);
+    state = e >> 8;
   }
   for (; level > 0; level -= 2) {
     const unsigned xy = (((x >> (level - 1)) & 3u) << 2) | ((y >> (level - 1)) & 3u);
@@ -93,24 +123,48 @@ int grid_bits(std::size_t n) {
   }
 }
 
+// The counts of all P passes of radix_sort from one read of the keys.
+template <int P>
+void count_digits(const std::vector<std::uint64_t>& keys, const int* shift, const std::uint64_t* mask,
+                  std::size_t buckets, std::size_t* count) {
+  for (const std::uint64_t k : keys)
+    for (int pass = 0; pass < P; ++pass) ++count[buckets * pass + ((k >> shift[pass]) & mask[pass])];
+}
+
 // Stable LSD radix sort of keys by their bits [lo_bit, hi_bit), 11 bits per pass: keys equal there
 // keep their relative order.
 void radix_sort(std::vector<std::uint64_t>& keys, int lo_bit, int hi_bit) {
-  constexpr int kRadix = 11;
+  constexpr int kRadix = 11, kMaxPasses = 6;
+  constexpr std::size_t kBuckets = std::size_t{1} << kRadix;
+  const int passes = std::clamp((hi_bit - lo_bit + kRadix - 1) / kRadix, 0, kMaxPasses);
+  int shift[kMaxPasses] = {};
+  std::uint64_t mask[kMaxPasses] = {};
+  for (int pass = 0; pass < passes; ++pass) {
+    shift[pass] = lo_bit + kRadix * pass;
+    mask[pass] = (std::uint64_t{1} << std::min(kRadix, hi_bit - shift[pass])) - 1;
+  }
+  std::vector<std::size_t> count(kBuckets * kMaxPasses);
+  switch (passes) {
+    case 1: count_digits<1>(keys, shift, mask, kBuckets, count.data()); break;
+    case 2: count_digits<2>(keys, shift, mask, kBuckets, count.data()); break;
+    case 3: count_digits<3>(keys, shift, mask, kBuckets, count.data()); break;
+    case 4: count_digits<4>(keys, shift, mask, kBuckets, count.data()); break;
+    case 5: count_digits<5>(keys, shift, mask, kBuckets, count.data()); break;
+    case 6: count_digits<6>(keys, shift, mask, kBuckets, count.data()); break;
+    default: return;
+  }
   std::vector<std::uint64_t> tmp(keys.size());
-  std::vector<std::size_t> count(std::size_t{1} << kRadix);
-  for (int shift = lo_bit; shift < hi_bit; shift += kRadix) {
-    const int width = std::min(kRadix, hi_bit - shift);
-    const std::uint64_t mask = (std::uint64_t{1} << width) - 1;
-    std::fill(count.begin(), count.end(), std::size_t{0});
-    for (const std::uint64_t k : keys) ++count[(k >> shift) & mask];
+  for (int pass = 0; pass < passes; ++pass) {
+    std::size_t* c = count.data() + kBuckets * static_cast<std::size_t>(pass);
     std::size_t sum = 0;
-    for (std::size_t& c : count) {
-      const std::size_t here = c;
-      c = sum;
+    for (std::size_t b = 0; b < kBuckets; ++b) {
+      const std::size_t here = c[b];
+      c[b] = sum;
       sum += here;
     }
-    for (const std::uint64_t k : keys) tmp[count[(k >> shift) & mask]++] = k;
+    const int sh = shift[pass];
+    const std::uint64_t m = mask[pass];
+    for (const std::uint64_t k : keys) tmp[c[(k >> sh) & m]++] = k;
     keys.swap(tmp);
   }
 }
