@@ -26,8 +26,10 @@ inline double circumradius(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double cx = c.x() - a.x(), cy = c.y() - a.y();
   const double d = 2.0 * (bx * cy - by * cx);
   const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-  const double ux = cy * b2 - by * c2, uy = bx * c2 - cx * b2;
-  return std::sqrt(ux * ux + uy * uy) / std::fabs(d);
+  // Divided before squaring, so that the squares stay in range over the coordinate range the
+  // meshers accept (geometry/scale_limits.hpp).
+  const double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
+  return std::sqrt(ux * ux + uy * uy);
 }
 
 inline double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
