@@ -97,11 +97,20 @@ struct GeneralPredicates {
   static int incircle(const double* a, const double* b, const double* c, const double* d) {
     return rebay::incircle(a, b, c, d);
   }
+  static void incircle_pair(const double* a1, const double* b1, const double* c1, const double* a2,
+                            const double* b2, const double* c2, const double* d, int sign[2]) {
+    sign[0] = rebay::incircle(a1, b1, c1, d);
+    sign[1] = rebay::incircle(a2, b2, c2, d);
+  }
 };
 struct TamePredicates {
   static int orient(const double* a, const double* b, const double* c) { return orient2d_tame(a, b, c); }
   static int incircle(const double* a, const double* b, const double* c, const double* d) {
     return incircle_tame(a, b, c, d);
+  }
+  static void incircle_pair(const double* a1, const double* b1, const double* c1, const double* a2,
+                            const double* b2, const double* c2, const double* d, int sign[2]) {
+    incircle_tame_pair(a1, b1, c1, a2, b2, c2, d, sign);
   }
 };
 
@@ -229,6 +238,18 @@ class DelaunayInserter {
     return (less(a, p) && less(p, b)) || (less(b, p) && less(p, a));
   }
 
+  // in_conflict for two triangles at once (real ones share one SIMD evaluation).
+  void in_conflict_pair(const Index* w1, const Index* w2, const double* p, bool& c1, bool& c2) const {
+    if ((w1[2] == kInfinite) | (w2[2] == kInfinite)) [[unlikely]] {
+      c1 = in_conflict(w1, p), c2 = in_conflict(w2, p);
+      return;
+    }
+    int sign[2];
+    Pred::incircle_pair(point(w1[0]), point(w1[1]), point(w1[2]), point(w2[0]), point(w2[1]), point(w2[2]), p,
+                        sign);
+    c1 = sign[0] > 0, c2 = sign[1] > 0;
+  }
+
   // The cavity of p grown from `seed` (which contains p, so is in conflict), boundary in CCW order.
   // The two outward neighbours of a cavity triangle are tested together when it joins the cavity
   // (independent work the processor overlaps), and the search then branches on known results.
@@ -241,8 +262,8 @@ class DelaunayInserter {
     Pending* stack = stack_.data();
     cavity[0] = seed;
     const Index* sn = N + 3 * seed;
-    const bool c0 = in_conflict(V + 3 * (sn[0] >> 2), p);
-    const bool c1 = in_conflict(V + 3 * (sn[1] >> 2), p);
+    bool c0, c1;
+    in_conflict_pair(V + 3 * (sn[0] >> 2), V + 3 * (sn[1] >> 2), p, c0, c1);
     const bool c2 = in_conflict(V + 3 * (sn[2] >> 2), p);
     stack[0] = {seed, 2, c2}, stack[1] = {seed, 1, c1}, stack[2] = {seed, 0, c0};
     while (ns != 0) {
@@ -258,8 +279,8 @@ class DelaunayInserter {
         // Its two other edges are followed next (the one after the entry edge first: CCW order).
         const Index j1 = kNext3[e & 3], j2 = kNext3[j1];
         const Index* nn = N + 3 * n;
-        const bool d1 = in_conflict(V + 3 * (nn[j1] >> 2), p);
-        const bool d2 = in_conflict(V + 3 * (nn[j2] >> 2), p);
+        bool d1, d2;
+        in_conflict_pair(V + 3 * (nn[j1] >> 2), V + 3 * (nn[j2] >> 2), p, d1, d2);
         cavity[nc++] = n;
         stack[ns++] = {n, j2, d2};
         stack[ns++] = {n, j1, d1};

@@ -22,6 +22,10 @@
 #include <cmath>
 #include <span>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "geometry/predicates.hpp"
 
 namespace rebay {
@@ -73,6 +77,50 @@ inline int incircle_tame(const double* a, const double* b, const double* c, cons
   if (std::fabs(det) > bound) [[likely]]
     return (det > 0.0) - (det < 0.0);
   return predicates_detail::incircle_exact(a, b, c, d);
+}
+
+// Two incircle_tame tests against the same d at once, (a1, b1, c1) in the low SIMD lane and
+// (a2, b2, c2) in the high one: each lane performs exactly the operations of incircle_tame in the
+// same order (IEEE double, no contraction), so it decides the same signs; a lane the filter leaves
+// undecided goes to the exact evaluation. Writes the two signs.
+inline void incircle_tame_pair(const double* a1, const double* b1, const double* c1, const double* a2,
+                               const double* b2, const double* c2, const double* d, int sign[2]) {
+#if defined(__SSE2__)
+  const __m128d dx = _mm_set1_pd(d[0]), dy = _mm_set1_pd(d[1]);
+  const __m128d pa1 = _mm_loadu_pd(a1), pa2 = _mm_loadu_pd(a2);
+  const __m128d pb1 = _mm_loadu_pd(b1), pb2 = _mm_loadu_pd(b2);
+  const __m128d pc1 = _mm_loadu_pd(c1), pc2 = _mm_loadu_pd(c2);
+  const __m128d adx = _mm_sub_pd(_mm_unpacklo_pd(pa1, pa2), dx), ady = _mm_sub_pd(_mm_unpackhi_pd(pa1, pa2), dy);
+  const __m128d bdx = _mm_sub_pd(_mm_unpacklo_pd(pb1, pb2), dx), bdy = _mm_sub_pd(_mm_unpackhi_pd(pb1, pb2), dy);
+  const __m128d cdx = _mm_sub_pd(_mm_unpacklo_pd(pc1, pc2), dx), cdy = _mm_sub_pd(_mm_unpackhi_pd(pc1, pc2), dy);
+  const __m128d alift = _mm_add_pd(_mm_mul_pd(adx, adx), _mm_mul_pd(ady, ady));
+  const __m128d blift = _mm_add_pd(_mm_mul_pd(bdx, bdx), _mm_mul_pd(bdy, bdy));
+  const __m128d clift = _mm_add_pd(_mm_mul_pd(cdx, cdx), _mm_mul_pd(cdy, cdy));
+  const __m128d ta = _mm_mul_pd(alift, _mm_sub_pd(_mm_mul_pd(bdx, cdy), _mm_mul_pd(cdx, bdy)));
+  const __m128d tb = _mm_mul_pd(blift, _mm_sub_pd(_mm_mul_pd(cdx, ady), _mm_mul_pd(adx, cdy)));
+  const __m128d tc = _mm_mul_pd(clift, _mm_sub_pd(_mm_mul_pd(adx, bdy), _mm_mul_pd(bdx, ady)));
+  const __m128d det = _mm_add_pd(_mm_add_pd(ta, tb), tc);
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFF));
+  const __m128d mx = _mm_max_pd(_mm_max_pd(_mm_and_pd(adx, abs_mask), _mm_and_pd(bdx, abs_mask)),
+                                _mm_and_pd(cdx, abs_mask));
+  const __m128d my = _mm_max_pd(_mm_max_pd(_mm_and_pd(ady, abs_mask), _mm_and_pd(bdy, abs_mask)),
+                                _mm_and_pd(cdy, abs_mask));
+  const __m128d bound = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(bounded_detail::kIncircleSemiStatic), _mm_mul_pd(mx, my)),
+                                   _mm_add_pd(_mm_mul_pd(mx, mx), _mm_mul_pd(my, my)));
+  const int decided = _mm_movemask_pd(_mm_cmpgt_pd(_mm_and_pd(det, abs_mask), bound));
+  const int positive = _mm_movemask_pd(_mm_cmpgt_pd(det, _mm_setzero_pd()));
+  const int negative = _mm_movemask_pd(_mm_cmplt_pd(det, _mm_setzero_pd()));
+  if (decided == 3) [[likely]] {
+    sign[0] = (positive & 1) - (negative & 1);
+    sign[1] = (positive >> 1) - (negative >> 1);
+    return;
+  }
+  sign[0] = (decided & 1) ? (positive & 1) - (negative & 1) : predicates_detail::incircle_exact(a1, b1, c1, d);
+  sign[1] = (decided & 2) ? (positive >> 1) - (negative >> 1) : predicates_detail::incircle_exact(a2, b2, c2, d);
+#else
+  sign[0] = incircle_tame(a1, b1, c1, d);
+  sign[1] = incircle_tame(a2, b2, c2, d);
+#endif
 }
 
 }  // namespace rebay

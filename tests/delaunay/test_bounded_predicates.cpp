@@ -1,4 +1,5 @@
-// The Delaunay kernel's cheaper filtered predicates (geometry/bounded_predicates.hpp) against the
+// The Delaunay kernel's cheaper filtered predicates (geometry/bounded_predicates.hpp; incircle also
+// in its two-lane SIMD form) against the
 // multiprecision evaluation of predicates.cpp, on inputs whose filter decision is close: points on a
 // circle or a line moved by a few ulps, at scales across the whole tame range, and lattice points
 // that are exactly cocircular or collinear.
@@ -36,6 +37,13 @@ struct Counter {
   void incircle(const P& a, const P& b, const P& c, const P& d) {
     const int expected = pd::incircle_multiprecision(a.data(), b.data(), c.data(), d.data());
     failures += incircle_tame(a.data(), b.data(), c.data(), d.data()) != expected;
+    // The two-lane version, the case in either lane (the other lane: the same circle reversed,
+    // which flips the sign).
+    int sign[2];
+    incircle_tame_pair(a.data(), b.data(), c.data(), b.data(), a.data(), c.data(), d.data(), sign);
+    failures += (sign[0] != expected) + (sign[1] != -expected);
+    incircle_tame_pair(c.data(), b.data(), a.data(), c.data(), a.data(), b.data(), d.data(), sign);
+    failures += (sign[0] != -expected) + (sign[1] != expected);
     zeros += expected == 0;
     ++checked;
   }
