@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cstdint>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 #include "core/error.hpp"
 #include "delaunay/spatial_sort.hpp"
@@ -38,29 +35,10 @@ std::vector<std::pair<Index, Index>> find_duplicates_by_sorting(const std::vecto
   return out;
 }
 
-// Asks for transparent huge pages on a reserved but untouched vector's storage: the insertion
-// reads the triangle and point arrays at random over their whole extent, and with 4 KiB pages
-// most of those reads would also miss the TLB. A hint only; without it nothing changes.
-template <class T>
-void advise_huge_pages(const std::vector<T>& v) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t end = begin + v.capacity() * sizeof(T);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#else
-  (void)v;
-#endif
-}
-
 // values[i] <- values[order[i]] (gather). Out of place: nothing else is allocated yet, and the
 // independent reads overlap their cache misses (following the permutation's cycles would not).
 void gather(std::vector<Vec2>& values, const std::vector<Index>& order) {
-  std::vector<Vec2> out;
-  out.reserve(values.size());
-  advise_huge_pages(out);
-  out.resize(values.size());
+  std::vector<Vec2> out(values.size());
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = values[static_cast<std::size_t>(order[i])];
   values.swap(out);
 }
@@ -388,10 +366,12 @@ DelaunayResult delaunay_triangulate(std::vector<Vec2> points) {
   // With the ghosts: 4 slots for the first triangle, 2 more per inserted point (a cavity of c
   // triangles becomes a star of c + 2). Sized up front; trimmed to the used count at the end.
   const std::size_t slots = 4 + 2 * static_cast<std::size_t>(n - 3);
+  // No transparent huge pages (MADV_HUGEPAGE, tried): on the benchmark machine their faults (2 MiB
+  // zeroed, compaction) cost more system time than the TLB misses they save. 1e7 points: 1.6-1.8 s
+  // of system time with them, 0.5 s without, total CPU 5.6 s against 4.3 s (medians of 3); at 1e6
+  // they were 0-5% faster.
   tri.tri2vert.reserve(3 * slots);
   tri.tri2tri.reserve(3 * slots);
-  advise_huge_pages(tri.tri2vert);
-  advise_huge_pages(tri.tri2tri);
   make_initial_triangle(tri, 0, i1, i2);
   tri.tri2vert.resize(3 * slots);
   tri.tri2tri.resize(3 * slots);
