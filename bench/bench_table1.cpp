@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
     double delta;
     rebay::BoundaryProtection protection;
     rebay::FrontOrder order;
+    int levels = -1;  // MesherOptions::front_key_levels; -1 keeps the default
   };
   const Variant variants[] = {
       {"delta 1.3, constrained cavity, relative order (default)", 1.3, rebay::BoundaryProtection::kConstrainedCavity,
@@ -73,12 +74,17 @@ int main(int argc, char** argv) {
        rebay::BoundaryProtection::kDiscardPoint, rebay::FrontOrder::kRelativeCircumradius},
       {"paper's front order (largest circumradius first)", 1.3, rebay::BoundaryProtection::kConstrainedCavity,
        rebay::FrontOrder::kCircumradius},
+      {"exact front key (front_key_levels 0)", 1.3, rebay::BoundaryProtection::kConstrainedCavity,
+       rebay::FrontOrder::kRelativeCircumradius, 0},
+      {"quantised front key (front_key_levels 256)", 1.3, rebay::BoundaryProtection::kConstrainedCavity,
+       rebay::FrontOrder::kRelativeCircumradius, 256},
   };
   for (const Variant& v : variants) {
     rebay::MesherOptions o = config.mesher;
     o.delta = v.delta;
     o.protection = v.protection;
     o.front_order = v.order;
+    if (v.levels >= 0) o.front_key_levels = v.levels;
     const rebay::MeshedDomain m = rebay::mesh_domain(config.domain, config.size, config.directory, o, 5e7);
     std::printf("  %-66s %.4f  %.3f  %ld\n", v.name, m.quality.fraction_sigma_095, m.quality.min_sigma, m.quality.cells);
   }

@@ -40,10 +40,11 @@ struct MesherOptions {
   // With kRelativeCircumradius and front_key_levels > 0: the key rho / f is rounded down to a
   // multiple of 1 / front_key_levels and equal keys are taken newest-first. On a uniform field the
   // exact key jumps along the whole front (consecutive points 20-40 h apart); the quantised one
-  // keeps them a median 1 h apart, measured 20% less CPU at 1e6 triangles, but it leaves an
-  // occasional 25-27 degree triangle on ellipse_uniform (exact keys: none below 35 degrees), so it
-  // is off by default (docs/benchmarks.md). 0: exact keys (the paper's order).
-  int front_key_levels = 0;
+  // keeps them a median 1 h apart, so the arrays the insertion touches stay in cache: measured
+  // 20% less CPU at 1e6 triangles, same quality (docs/benchmarks.md). It used to leave an
+  // occasional 25-27 degree triangle on ellipse_uniform; that came from the smoothing, which is
+  // now guarded (rebay/smoothing.hpp). 0: exact keys (the paper's order).
+  int front_key_levels = 256;
   // Section 6.3: a new triangle is accepted when rho_i / f(M_i) < delta (NOTES.md's reading).
   double delta = 1.3;  // the paper uses 1.5; 1.3 measured better on Table I (docs/mesher.md)
   // Laplacian smoothing passes (section 7.1); 0 turns smoothing off.
