@@ -38,8 +38,14 @@ std::vector<std::pair<Index, Index>> find_duplicates_by_sorting(const std::vecto
 // values[i] <- values[order[i]] (gather). Out of place: nothing else is allocated yet, and the
 // independent reads overlap their cache misses (following the permutation's cycles would not).
 void gather(std::vector<Vec2>& values, const std::vector<Index>& order) {
-  std::vector<Vec2> out(values.size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = values[static_cast<std::size_t>(order[i])];
+  const std::size_t n = values.size();
+  std::vector<Vec2> out(n);
+  // Reads at random over the input: prefetch a few iterations ahead (more misses in flight).
+  constexpr std::size_t kAhead = 16;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) __builtin_prefetch(values.data() + order[i + kAhead]);
+    out[i] = values[static_cast<std::size_t>(order[i])];
+  }
   values.swap(out);
 }
 
@@ -51,9 +57,16 @@ void scatter(std::vector<Vec2>& values, const std::vector<Index>& order) {
   if (n == 0) return;                 // data() is null: no member call on it (UBSan, fuzz_mesher)
   double* d = values.data()->data();  // x0 y0 x1 y1 ... (Vec2 is two packed doubles)
   std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i) x[static_cast<std::size_t>(order[i])] = d[2 * i];
+  constexpr std::size_t kAhead = 16;  // the writes go at random: prefetch them a few iterations ahead
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) __builtin_prefetch(x.data() + order[i + kAhead], 1);
+    x[static_cast<std::size_t>(order[i])] = d[2 * i];
+  }
   for (std::size_t i = 0; i < n; ++i) d[2 * i] = d[2 * i + 1];
-  for (std::size_t i = 0; i < n; ++i) d[2 * static_cast<std::size_t>(order[i]) + 1] = d[2 * i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) __builtin_prefetch(d + 2 * static_cast<std::size_t>(order[i + kAhead]) + 1, 1);
+    d[2 * static_cast<std::size_t>(order[i]) + 1] = d[2 * i];
+  }
   for (std::size_t i = 0; i < n; ++i) d[2 * i] = x[i];
 }
 
