@@ -48,6 +48,41 @@ double upper_shock(const Mesh2& mesh, const FlowFields& f, double cp_star) {
   return x;
 }
 
+// REBAY_BENCH_OPTIONS="key=value,...": experiment with the solver options (cfl_max, cfl_ramp,
+// linear_max_iterations, linear_tolerance, gmres_restart, linear_solver=0|1, order_switch_orders,
+// freeze_limiter_orders).
+void apply_overrides(EulerOptions& o) {
+  const char* env = std::getenv("REBAY_BENCH_OPTIONS");
+  if (env == nullptr) return;
+  std::string s = env;
+  std::size_t at = 0;
+  while (at < s.size()) {
+    std::size_t end = s.find(',', at);
+    if (end == std::string::npos) end = s.size();
+    const std::string item = s.substr(at, end - at);
+    at = end + 1;
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = item.substr(0, eq);
+    const double v = std::atof(item.c_str() + eq + 1);
+    if (key == "cfl_max") o.cfl_max = v;
+    else if (key == "cfl_start") o.cfl_start = v;
+    else if (key == "cfl_ramp") o.cfl_ramp = v;
+    else if (key == "linear_max_iterations") o.linear_max_iterations = static_cast<int>(v);
+    else if (key == "linear_tolerance") o.linear_tolerance = v;
+    else if (key == "gmres_restart") o.gmres_restart = static_cast<int>(v);
+    else if (key == "linear_solver") o.linear_solver = v == 0 ? LinearSolver::gmres : LinearSolver::bicgstab;
+    else if (key == "freeze_limiter_orders") o.freeze_limiter_orders = v;
+    else if (key == "local_cfl") o.local_cfl = v != 0;
+    else if (key == "newton_krylov") o.newton_krylov = v != 0;
+    else if (key == "newton_max_iterations") o.newton_max_iterations = static_cast<int>(v);
+    else if (key == "newton_tolerance") o.newton_tolerance = v;
+    else if (key == "max_relative_update") o.max_relative_update = v;
+    else std::fprintf(stderr, "REBAY_BENCH_OPTIONS: unknown key '%s'\n", key.c_str());
+    std::fprintf(stderr, "option %s = %g\n", key.c_str(), v);
+  }
+}
+
 void run(const char* label, const Mesh2& input, bool vortex, int threads, bool rcm) {
   const Mesh2 mesh = rcm ? renumber_vertices(input, reverse_cuthill_mckee(input)) : input;
   std::printf("(%s: vertex bandwidth %d%s)\n", label, vertex_bandwidth(mesh), rcm ? " after RCM" : "");
@@ -58,6 +93,7 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
   o.max_iterations = 1000;
   o.tolerance_orders = 6.0;
   o.far_field_vortex = vortex;
+  apply_overrides(o);
   EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
   const double t_setup = now();
   solver.setup(mesh);
@@ -65,7 +101,16 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
   const double setup_s = now() - t_setup;
 
   const double t0 = now(), c0 = cpu();
-  const SolveReport r = solver.solve();
+  // REBAY_BENCH_HISTORY=1: one line per iteration on stderr (CFL, density residual, linear
+  // iterations, relaxed points, limiter frozen, CL).
+  const bool history = std::getenv("REBAY_BENCH_HISTORY") != nullptr;
+  const SolveReport r = solver.solve([&](const IterationRecord& h) {
+    if (history)
+      std::fprintf(stderr, "%4d cfl %9.3g res %10.4g lin %3d relaxed %6d frozen %d cl %.5f t %.2f\n", h.iteration,
+                   h.cfl, h.residual[0], h.linear_iterations, static_cast<int>(h.relaxed_points),
+                   h.limiter_frozen ? 1 : 0, h.cl, h.seconds);
+    return true;
+  });
   const double wall = now() - t0, cpu_s = cpu() - c0;
 
   // Edge-flux rate: second-order residual evaluations of the converged state.

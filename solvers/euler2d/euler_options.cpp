@@ -135,6 +135,11 @@ void validate(const EulerOptions& o) {
               "euler option end_time = " << o.end_time << ": the unsteady scheme ssp_rk3 needs end_time > 0");
   REBAY_CHECK(finite(o.max_relative_update) && o.max_relative_update > 0.0,
               "euler option max_relative_update = " << o.max_relative_update << " must be > 0");
+  REBAY_CHECK(o.newton_max_iterations >= 1,
+              "euler option newton_max_iterations = " << o.newton_max_iterations << " must be >= 1");
+  REBAY_CHECK(std::isfinite(o.newton_tolerance) && o.newton_tolerance > 0.0 && o.newton_tolerance < 1.0,
+              "euler option newton_tolerance = " << o.newton_tolerance << " allowed (0, 1)");
+  REBAY_CHECK(o.gmres_restart >= 1, "euler option gmres_restart = " << o.gmres_restart << " must be >= 1");
   REBAY_CHECK(o.linear_max_iterations >= 1,
               "euler option linear_max_iterations = " << o.linear_max_iterations << " must be >= 1");
   REBAY_CHECK(finite(o.linear_tolerance) && o.linear_tolerance > 0.0 && o.linear_tolerance < 1.0,

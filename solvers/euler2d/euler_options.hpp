@@ -42,6 +42,10 @@ enum class Limiter { none, venkatakrishnan, venkatakrishnan_wang };
 // or Eigen's scalar IncompleteLUT (ilut_drop_tolerance, ilut_fill_factor).
 enum class Preconditioner { block_ilu0, ilut };
 
+// Krylov solver of the implicit scheme (block_ilu0 preconditioner; ilut always uses BiCGSTAB):
+// Eigen's restarted GMRES (unsupported module; default) or BiCGSTAB.
+enum class LinearSolver { gmres, bicgstab };
+
 enum class BcKind { slip_wall, symmetry, far_field, supersonic_inflow, supersonic_outflow };
 
 // Marker name (Mesh2::marker_names) -> boundary condition. Every marker of the mesh needs one.
@@ -74,6 +78,10 @@ struct EulerOptions {
   double cfl_max = 1000.0;       // implicit: ramp ceiling
   double cfl_ramp = 1.5;         // implicit: factor per iteration while the iteration is healthy
   double cfl_min = 0.5;          // implicit: floor when the CFL is cut back (at most cfl_start)
+  // implicit: local CFL adaptation (as SU2's CFL_ADAPT): every vertex has its own CFL, halved
+  // where the update was under-relaxed and ramped elsewhere, so a few shock points do not hold the
+  // whole field back. false: one global CFL, ramped only after an iteration without relaxation.
+  bool local_cfl = true;
   int rk_stages = 4;             // explicit_rk: 1..5 stages (Jameson coefficients)
   int max_iterations = 2000;     // steady: pseudo-time iterations; unsteady: time steps
   double tolerance_orders = 6.0; // steady: stop when the density residual fell this many orders
@@ -81,10 +89,21 @@ struct EulerOptions {
   double end_time = 0.0;         // ssp_rk3: physical end time (non-dimensional, c_inf = 1)
   double max_relative_update = 0.2;  // implicit: per-vertex under-relaxation of rho and p changes
 
-  // Linear solver (implicit): Eigen's BiCGSTAB, preconditioned by block ILU(0) or IncompleteLUT.
+  // Linear solver (implicit): Eigen's GMRES (or BiCGSTAB) on the block matrix, preconditioned by
+  // block ILU(0); or BiCGSTAB with IncompleteLUT on a scalar copy.
   Preconditioner preconditioner = Preconditioner::block_ilu0;
-  int linear_max_iterations = 25;
-  double linear_tolerance = 1e-2;  // relative residual of the linear system
+  LinearSolver linear_solver = LinearSolver::gmres;
+  int gmres_restart = 30;
+  // Loose solves are enough: with the first-order Jacobian the outer iteration converges no faster
+  // for exact solves (bench_euler, 2e4 points: 100 iterations at 1e-4 took as many steps as 10 at 0.1).
+  int linear_max_iterations = 10;
+  double linear_tolerance = 1e-1;  // relative residual of the linear system
+  // Newton-Krylov end phase (newton_operator.hpp): once the limiter is frozen and the last step was
+  // not under-relaxed, solve with the exact Jacobian applied matrix-free (one residual evaluation
+  // per GMRES iteration) instead of the first-order one. false: first-order Jacobian throughout.
+  bool newton_krylov = true;
+  int newton_max_iterations = 20;
+  double newton_tolerance = 1e-2;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 2;
 

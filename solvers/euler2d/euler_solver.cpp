@@ -73,7 +73,10 @@ void EulerSolver::setup(const Mesh2& mesh) {
   std::vector<BcKind> bface_kind(dual_.num_bfaces());
   for (Index f = 0; f < dual_.num_bfaces(); ++f) bface_kind[f] = marker_kind[dual_.bface2marker[f]];
   op_ = SpatialOperator(&dual_, mesh_.points, options_, std::move(bface_kind), w_inf_);
-  if (options_.time == TimeScheme::implicit_euler) implicit_.setup(dual_);
+  if (options_.time == TimeScheme::implicit_euler) {
+    implicit_.set_scalar_copy(options_.preconditioner == Preconditioner::ilut);
+    implicit_.setup(dual_);
+  }
   initialised_ = false;
 }
 
@@ -101,6 +104,8 @@ void EulerSolver::initialise(const std::vector<State>& primitive) {
   iteration_ = 0;
   time_ = 0.0;
   cfl_ = options_.cfl_start;
+  vertex_cfl_.assign(w_.size(), options_.cfl_start);
+  lowest_cfl_ = options_.cfl_start;
   reference_residual_ = 0.0;
   cfl_max_since_ = 0;
   op_.set_limiter_frozen(false);
@@ -193,7 +198,9 @@ IterationRecord EulerSolver::start_record() {
   // Limiter freezing (euler_options.hpp).
   if (options_.freeze_limiter_orders > 0.0 && orders >= options_.freeze_limiter_orders)
     op_.set_limiter_frozen(true);
-  if (cfl_ < options_.cfl_max) {
+  // "At cfl_max": every vertex there (local CFL), as with one global CFL that ramps only after
+  // unrelaxed steps; the median alone reaches it while the shock is still moving.
+  if ((options_.local_cfl && options_.time == TimeScheme::implicit_euler ? lowest_cfl_ : cfl_) < options_.cfl_max) {
     cfl_max_since_ = 0;
   } else if (cfl_max_since_ == 0) {
     cfl_max_since_ = rec.iteration;
@@ -233,14 +240,28 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
   for (Index v = 0; v < nv; ++v) rhs[v] = -r_[v];
   diag_.resize(nv);
   LinearSolveReport lin;
+  const bool local = options_.local_cfl;
+  bool newton = options_.newton_krylov && op_.limiter_frozen() && !history_.empty() &&
+                history_.back().relaxed_points == 0;
   for (int attempt = 0;; ++attempt) {
-    for (Index v = 0; v < nv; ++v) diag_[v] = lambda_[v] / cfl_;
+    for (Index v = 0; v < nv; ++v) diag_[v] = lambda_[v] / (local ? vertex_cfl_[v] : cfl_);
     implicit_.assemble(dual_, op_, u_, w_, diag_, executor_);
+    if (newton) {
+      // The residual r_ belongs to the state and operator settings of start_record().
+      const NewtonOperator a(&op_, &u_, &r_, &diag_, options_.order, g, &executor_);
+      lin = implicit_.solve_newton(a, rhs, du_, options_);
+      // GMRES can stagnate (exact Jacobian, first-order preconditioner) and return a step near 0,
+      // which would repeat forever: then this step uses the first-order Jacobian.
+      if (lin.finite && lin.relative_residual < 0.5) break;
+      newton = false;  // fall back to the first-order Jacobian at the same CFL
+      continue;
+    }
     lin = implicit_.solve(rhs, du_, options_);
     if (lin.finite) break;
     if (attempt >= 4 || cfl_ <= cfl_min)
       fail_at(rec.iteration, kNone, "the linear solver failed (no finite solution) at CFL " + std::to_string(cfl_));
     cfl_ = std::max(cfl_min, 0.1 * cfl_);
+    for (double& c : vertex_cfl_) c = std::max(cfl_min, 0.1 * c);
   }
   rec.cfl = cfl_;
   rec.linear_iterations = lin.iterations;
@@ -275,10 +296,25 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
   u_.swap(u_new_);
   w_.swap(w_new_);
 
-  if (alpha_min < 0.1)
+  if (local) {
+    // Per vertex: halve where strongly relaxed (alpha < 0.1), hold where mildly relaxed (a moving
+    // shock is always relaxed; halving there too would pin it at a small CFL), ramp elsewhere. The
+    // reported CFL is the median.
+    for (Index v = 0; v < nv; ++v) {
+      if (alpha[v] < 0.1)
+        vertex_cfl_[v] = std::max(cfl_min, 0.5 * vertex_cfl_[v]);
+      else if (alpha[v] >= 1.0)
+        vertex_cfl_[v] = std::min(options_.cfl_max, vertex_cfl_[v] * options_.cfl_ramp);
+    }
+    std::vector<double> sorted = vertex_cfl_;
+    std::nth_element(sorted.begin(), sorted.begin() + nv / 2, sorted.end());
+    cfl_ = sorted[static_cast<std::size_t>(nv / 2)];
+    lowest_cfl_ = *std::min_element(vertex_cfl_.begin(), vertex_cfl_.end());
+  } else if (alpha_min < 0.1) {
     cfl_ = std::max(cfl_min, 0.5 * cfl_);
-  else if (rec.relaxed_points == 0)
+  } else if (rec.relaxed_points == 0) {
     cfl_ = std::min(options_.cfl_max, cfl_ * options_.cfl_ramp);
+  }
 }
 
 // Explicit multistage RK with local time steps dt_i = CFL |C_i| / lambda_i.

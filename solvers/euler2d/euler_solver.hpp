@@ -3,8 +3,10 @@
 // Discretisation: vertex-centred, edge-based finite volumes on the median dual (dual_mesh.hpp), as in
 // SU2; Roe / HLLC / Rusanov fluxes (numerical_flux.hpp); MUSCL with least-squares gradients and the
 // Venkatakrishnan limiter (reconstruction.hpp); boundary conditions by marker name
-// (boundary_conditions.hpp). Steady: implicit backward Euler with local time steps, CFL ramping and
-// a first-order Jacobian solved by BiCGSTAB + ILUT (implicit_system.hpp), or explicit multistage RK.
+// (boundary_conditions.hpp). Steady: implicit backward Euler with local time steps, a per-vertex CFL
+// ramp and a first-order Jacobian solved by GMRES + block ILU(0) (implicit_system.hpp), switching to
+// Jacobian-free Newton-Krylov steps once the limiter is frozen (newton_operator.hpp); or explicit
+// multistage RK.
 // Unsteady: SSP-RK3 with a global time step.
 //
 // Usage:
@@ -121,6 +123,9 @@ class EulerSolver {
   std::vector<State> u_, w_;       // conservative and primitive nodal states
   std::vector<State> r_, du_, u_new_, w_new_, u_stage_;
   std::vector<double> lambda_, diag_;
+  std::vector<double> vertex_cfl_;   // implicit, local_cfl: the CFL of each vertex
+  double lowest_cfl_ = 0.0;          // and the smallest of them
+
   std::vector<IterationRecord> history_;
   int iteration_ = 0;
   double time_ = 0.0;

@@ -5,9 +5,11 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <unsupported/Eigen/IterativeSolvers>
 
 #include "core/error.hpp"
 #include "euler2d/block_ilu.hpp"
+#include "euler2d/block_operator.hpp"
 #include "euler2d/flux_jacobian.hpp"
 
 namespace rebay::euler2d {
@@ -18,8 +20,12 @@ struct ImplicitSystem::Impl {
   BlockPattern pattern;
   std::vector<Block> blocks;            // the Jacobian, block CSR over pattern
   std::vector<Index> pos_ab, pos_ba;    // per edge: block (a, b) and (b, a)
-  SparseMatrix a;                       // the same matrix in scalar CSR, for Eigen's solvers
-  Eigen::BiCGSTAB<SparseMatrix, BlockIlu0> bicgstab_ilu0;
+  BlockOperator op;                     // the block matrix as an Eigen operator
+  SparseMatrix a;                       // scalar CSR copy, only for the ilut preconditioner
+  bool scalar_pattern = false;
+  Eigen::BiCGSTAB<BlockOperator, BlockIlu0> bicgstab_ilu0;
+  Eigen::GMRES<BlockOperator, BlockIlu0> gmres_ilu0;
+  Eigen::GMRES<NewtonOperator, BlockIlu0> gmres_newton;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut;
   Eigen::VectorXd x, b;
 };
@@ -59,21 +65,32 @@ void ImplicitSystem::setup(const DualMesh& d) {
   }
   m.blocks.assign(p.col.size(), Block::Zero());
 
-  // Scalar pattern: row 4r+k holds columns 4c..4c+3 of each block column c of block row r.
+  m.scalar_pattern = false;
   const int n = 4 * nv;
-  m.a = SparseMatrix(n, n);
-  Eigen::VectorXi per_row(n);
-  for (Index v = 0; v < nv; ++v)
-    for (int k = 0; k < 4; ++k) per_row[4 * v + k] = 4 * (p.row_ptr[v + 1] - p.row_ptr[v]);
-  m.a.reserve(per_row);
-  for (Index v = 0; v < nv; ++v)
-    for (int k = 0; k < 4; ++k)
-      for (Index q = p.row_ptr[v]; q < p.row_ptr[v + 1]; ++q)
-        for (int l = 0; l < 4; ++l) m.a.insert(4 * v + k, 4 * p.col[q] + l) = 0.0;
-  m.a.makeCompressed();
   m.x.setZero(n);
   m.b.setZero(n);
 }
+
+namespace {
+
+// The scalar CSR pattern of the block matrix (row 4r+k holds columns 4c..4c+3 of each block column c
+// of block row r), for Eigen's IncompleteLUT.
+void build_scalar_pattern(const BlockPattern& p, SparseMatrix& a) {
+  const Index nv = p.rows();
+  const int n = 4 * nv;
+  a = SparseMatrix(n, n);
+  Eigen::VectorXi per_row(n);
+  for (Index v = 0; v < nv; ++v)
+    for (int k = 0; k < 4; ++k) per_row[4 * v + k] = 4 * (p.row_ptr[v + 1] - p.row_ptr[v]);
+  a.reserve(per_row);
+  for (Index v = 0; v < nv; ++v)
+    for (int k = 0; k < 4; ++k)
+      for (Index q = p.row_ptr[v]; q < p.row_ptr[v + 1]; ++q)
+        for (int l = 0; l < 4; ++l) a.insert(4 * v + k, 4 * p.col[q] + l) = 0.0;
+  a.makeCompressed();
+}
+
+}  // namespace
 
 void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, const std::vector<State>& u,
                               const std::vector<State>& w, const std::vector<double>& diag,
@@ -109,6 +126,12 @@ void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, cons
       m.blocks[p.diag[v]] = sum;
     }
   });
+  m.op = BlockOperator(&m.pattern, &m.blocks, &ex);
+  if (!needs_scalar_copy_) return;
+  if (!m.scalar_pattern) {
+    build_scalar_pattern(p, m.a);
+    m.scalar_pattern = true;
+  }
   ex.for_chunks(d.num_vertices, [&](Index begin, Index end) {
     for (Index v = begin; v < end; ++v)
       for (int k = 0; k < 4; ++k) {
@@ -125,10 +148,10 @@ LinearSolveReport ImplicitSystem::solve(const std::vector<State>& rhs, std::vect
   const auto n = static_cast<Eigen::Index>(4 * rhs.size());
   for (Eigen::Index i = 0; i < n; ++i) m.b[i] = rhs[static_cast<std::size_t>(i / 4)][i % 4];
   LinearSolveReport report;
-  auto run = [&](auto& solver) {
+  auto run = [&](auto& solver, const auto& matrix) {
     solver.setMaxIterations(o.linear_max_iterations);
     solver.setTolerance(o.linear_tolerance);
-    solver.compute(m.a);
+    solver.compute(matrix);
     if (solver.info() != Eigen::Success) {
       report.finite = false;
       return;
@@ -139,13 +162,51 @@ LinearSolveReport ImplicitSystem::solve(const std::vector<State>& rhs, std::vect
     report.finite = m.x.allFinite();
   };
   if (o.preconditioner == Preconditioner::block_ilu0) {
-    m.bicgstab_ilu0.preconditioner().factorize_blocks(m.pattern, m.blocks);
-    run(m.bicgstab_ilu0);
+    if (o.linear_solver == LinearSolver::gmres) {
+      m.gmres_ilu0.preconditioner().factorize_blocks(m.pattern, m.blocks);
+      // Eigen's GMRES allocates restart + 1 Householder vectors of full length per solve.
+      m.gmres_ilu0.set_restart(std::min(o.gmres_restart, o.linear_max_iterations));
+      run(m.gmres_ilu0, m.op);
+    } else {
+      m.bicgstab_ilu0.preconditioner().factorize_blocks(m.pattern, m.blocks);
+      run(m.bicgstab_ilu0, m.op);
+    }
   } else {
     m.bicgstab_ilut.preconditioner().setDroptol(o.ilut_drop_tolerance);
     m.bicgstab_ilut.preconditioner().setFillfactor(o.ilut_fill_factor);
-    run(m.bicgstab_ilut);
+    REBAY_CHECK(m.scalar_pattern, "euler2d: the ilut preconditioner needs set_scalar_copy(true) before assemble()");
+    run(m.bicgstab_ilut, m.a);
   }
+  if (!report.finite) return report;
+  du.resize(rhs.size());
+  for (Eigen::Index i = 0; i < n; ++i) du[static_cast<std::size_t>(i / 4)][i % 4] = m.x[i];
+  return report;
+}
+
+}  // namespace rebay::euler2d
+
+namespace rebay::euler2d {
+
+LinearSolveReport ImplicitSystem::solve_newton(const NewtonOperator& a, const std::vector<State>& rhs,
+                                               std::vector<State>& du, const EulerOptions& o) {
+  Impl& m = *impl_;
+  const auto n = static_cast<Eigen::Index>(4 * rhs.size());
+  for (Eigen::Index i = 0; i < n; ++i) m.b[i] = rhs[static_cast<std::size_t>(i / 4)][i % 4];
+  LinearSolveReport report;
+  auto& solver = m.gmres_newton;
+  solver.preconditioner().factorize_blocks(m.pattern, m.blocks);
+  solver.set_restart(o.newton_max_iterations);
+  solver.setMaxIterations(o.newton_max_iterations);
+  solver.setTolerance(o.newton_tolerance);
+  solver.compute(a);
+  if (solver.info() != Eigen::Success) {
+    report.finite = false;
+    return report;
+  }
+  m.x = solver.solve(m.b);
+  report.iterations = static_cast<int>(solver.iterations());
+  report.relative_residual = solver.error();
+  report.finite = m.x.allFinite();
   if (!report.finite) return report;
   du.resize(rhs.size());
   for (Eigen::Index i = 0; i < n; ++i) du[static_cast<std::size_t>(i / 4)][i % 4] = m.x[i];
