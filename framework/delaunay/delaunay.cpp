@@ -382,7 +382,7 @@ DelaunayResult delaunay_triangulate(std::vector<Vec2> points) {
   // No transparent huge pages (MADV_HUGEPAGE, tried): on the benchmark machine their faults (2 MiB
   // zeroed, compaction) cost more system time than the TLB misses they save. 1e7 points: 1.6-1.8 s
   // of system time with them, 0.5 s without, total CPU 5.6 s against 4.3 s (medians of 3); at 1e6
-  // they were 0-5% faster.
+  // the difference was within 5% either way.
   tri.tri2vert.reserve(3 * slots);
   tri.tri2tri.reserve(3 * slots);
   make_initial_triangle(tri, 0, i1, i2);
