@@ -93,6 +93,8 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
   o.max_iterations = 1000;
   o.tolerance_orders = 6.0;
   o.far_field_vortex = vortex;
+  o.linear_max_iterations = 10;  // [solver] linear_iterations = 10, linear_tolerance = 0.1
+  o.linear_tolerance = 0.1;
   apply_overrides(o);
   EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
   const double t_setup = now();
@@ -139,7 +141,7 @@ int main(int argc, char** argv) {
   const std::string sizes = argc > 2 ? argv[2] : "both";
   const std::string meshes = argc > 3 ? argv[3] : "rebay";
   const bool rcm = argc > 4 ? std::string(argv[4]) == "rcm" : false;
-  std::printf("NACA 0012, Mach 0.8, alpha 1.25 deg; implicit Roe, MUSCL + Venkatakrishnan-Wang; threads %d (0 = all)\n",
+  std::printf("NACA 0012, Mach 0.8, alpha 1.25 deg; implicit Roe, MUSCL + Venkatakrishnan-Wang, GMRES 10 its / 0.1; threads %d (0 = all)\n",
               threads);
   std::printf("%-6s %8s %8s %7s | %9s %9s | %6s %5s %8s %8s | %9s | %7s %8s %7s %6s |\n", "mesh", "points", "edges",
               "threads", "s/it wall", "s/it cpu", "iters", "drop", "s wall", "s cpu", "edge F/s", "CL", "CD",

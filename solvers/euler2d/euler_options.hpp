@@ -95,9 +95,11 @@ struct EulerOptions {
   LinearSolver linear_solver = LinearSolver::gmres;
   int gmres_restart = 30;
   // Loose solves are enough: with the first-order Jacobian the outer iteration converges no faster
-  // for exact solves (bench_euler, 2e4 points: 100 iterations at 1e-4 took as many steps as 10 at 0.1).
-  int linear_max_iterations = 10;
-  double linear_tolerance = 1e-1;  // relative residual of the linear system
+  // for exact solves (bench_euler, 2e4 points: 100 iterations at 1e-4 took as many steps as 10 at
+  // 0.1, which bench_euler uses). The defaults equal the case file's ([solver] linear_iterations,
+  // linear_tolerance; test CaseSections.SolverDefaultsAreTheEulerSolversDefaults).
+  int linear_max_iterations = 25;
+  double linear_tolerance = 1e-2;  // relative residual of the linear system
   // Newton-Krylov end phase (newton_operator.hpp): once the limiter is frozen and the last step was
   // not under-relaxed, solve with the exact Jacobian applied matrix-free (one residual evaluation
   // per GMRES iteration) instead of the first-order one. false: first-order Jacobian throughout.
