@@ -23,7 +23,7 @@ class FrontQueue {
   double top_key() const { return heap_.front().key; }
 
   // Inserts t with `key` and `stamp`, or changes them if it is already queued.
-  void push(Index t, double key, std::int64_t stamp = 0) {
+  void push(Index t, double key, Index stamp = 0) {
     if (t >= static_cast<Index>(pos_.size())) pos_.resize(static_cast<std::size_t>(t) * 2 + 64, kNone);
     if (pos_[t] != kNone) {
       const Index i = pos_[t];
@@ -58,9 +58,9 @@ class FrontQueue {
   }
 
  private:
-  struct Entry {
+  struct Entry {  // 16 bytes: four entries per cache line
     double key;
-    std::int64_t stamp;
+    Index stamp;
     Index t;
   };
   // Larger key first, then larger stamp, then smaller slot, so the order is deterministic.

@@ -61,8 +61,7 @@ class Generator {
     const std::size_t n = static_cast<std::size_t>(tri_.num_triangles());
     if (status_.size() < n) {
       status_.resize(n, Status::kUnset);
-      rho_.resize(n, 0.0);
-      key_.resize(n, 0.0);
+      sizes_.resize(n);
     }
   }
   bool interior(Index t) const { return tri_.is_real(t) && !tri_.is_exterior(t); }
@@ -139,9 +138,9 @@ class Generator {
   // The circumradius and the local prescribed circumradius of a triangle, cached per slot when the
   // triangle is classified: the front key is rho (the paper) or rho / f.
   void set_size(Index t, double rho, double f_local) {
-    rho_[t] = rho;
-    key_[t] = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
-    if (quantise_) key_[t] = std::floor(levels_ * key_[t]) / levels_;
+    double key = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
+    if (quantise_) key = std::floor(levels_ * key) / levels_;
+    sizes_[t] = {rho, key};
   }
 
   // Section 6.1: a non-accepted triangle is active when one of its neighbours is accepted or
@@ -153,7 +152,7 @@ class Generator {
     if (active) {
       if (status_[t] != Status::kActive) {
         status_[t] = Status::kActive;
-        queue_.push(t, key_[t], quantise_ ? tri_.num_vertices() : 0);
+        queue_.push(t, sizes_[t].key, quantise_ ? tri_.num_vertices() : 0);
       }
     } else {
       if (status_[t] == Status::kActive) queue_.erase(t);
@@ -213,7 +212,7 @@ class Generator {
       const Vec2& p = vertex_point(t, next3(best));
       const Vec2& q = vertex_point(t, prev3(best));
       const Vec2 centre = circumcentre(vertex_point(t, 0), vertex_point(t, 1), vertex_point(t, 2));
-      const double rho_active = rho_[t];
+      const double rho_active = sizes_[t].rho;
       const Vec2 pq = q - p;
       const Vec2 inward = Vec2(-pq.y(), pq.x()).normalized();  // the active triangle is left of p->q
       pq_[0] = tri_.tri2vert[3 * t + next3(best)], pq_[1] = tri_.tri2vert[3 * t + prev3(best)];
@@ -249,7 +248,10 @@ class Generator {
   BowyerWatson inserter_;
   CavityRule rule_;
   std::vector<Status> status_;
-  std::vector<double> rho_, key_;  // circumradius and front key per slot
+  struct SlotSize {
+    double rho, key;  // circumradius and front key, together: one cache line per front triangle
+  };
+  std::vector<SlotSize> sizes_;
   Index pq_[2] = {kNone, kNone};   // method 2: the front edge of the current insertion and f at its midpoint
   double f_pq_ = 0.0;
   // Quantised relative keys, ties newest-first (MesherOptions::front_key_levels).
