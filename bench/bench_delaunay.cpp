@@ -2,8 +2,11 @@
 // (Exact_predicates_inexact_constructions_kernel, points inserted as a range so CGAL spatially
 // sorts them) on the same points in the same run.
 //
-//   build/bench/bench_delaunay            the full table (1e5, 1e6, 1e7 uniform; 1e6 jittered grid)
-//   build/bench/bench_delaunay --quick    1e5 and 1e6 only
+//   build/bench/bench_delaunay [--quick] [--repeat K]
+//     the full table (1e5, 1e6, 1e7 uniform; 1e6 jittered grid); --quick: 1e5 and 1e6 only.
+//     Each case runs K times (default 3), rebay and CGAL alternating; the seconds are each tool's
+//     minimum over the K runs (the run least disturbed by other work on a shared machine), "ratio" is
+//     the ratio of the minimum CPU times and "med" the median of the K per-run ratios.
 //
 // Each measurement runs in a child process so that its peak RSS is its own; "bytes/pt" is the
 // child's peak RSS minus its RSS after generating the input, per point. Seconds are given as wall
@@ -13,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -139,29 +143,57 @@ Measure in_child(const std::string& impl, const std::string& kind, long n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false;
+  int repeat = 3;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc && std::atoi(argv[i + 1]) > 0) {
+      repeat = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: bench_delaunay [--quick] [--repeat K]  (K >= 1, default 3)\n");
+      return 2;
+    }
+  }
   struct Case {
     const char* kind;
     long n;
   };
   std::vector<Case> cases = {{"uniform", 100000}, {"uniform", 1000000}, {"jittered-grid", 1000000}};
   if (!quick) cases.push_back({"uniform", 10000000});
-  std::printf("%-14s %9s %8s %8s %9s %9s %7s %10s %10s %10s\n", "points", "N", "rebay s", "CGAL s",
-              "rebay cpu", "CGAL cpu", "ratio", "rebay B/pt", "CGAL B/pt", "triangles");
+  std::printf("minimum over %d alternating runs per tool; ratio = rebay cpu / CGAL cpu of the minima, med = median "
+              "of the per-run ratios\n",
+              repeat);
+  std::printf("%-14s %9s %8s %8s %9s %9s %7s %7s %10s %10s %10s\n", "points", "N", "rebay s", "CGAL s",
+              "rebay cpu", "CGAL cpu", "ratio", "med", "rebay B/pt", "CGAL B/pt", "triangles");
+  // The best of k runs: minimum times, largest peak memory.
+  auto keep_best = [](Measure& best, const Measure& m, bool first) {
+    if (first) return void(best = m);
+    best.seconds = std::min(best.seconds, m.seconds);
+    best.cpu_seconds = std::min(best.cpu_seconds, m.cpu_seconds);
+    best.bytes_per_point = std::max(best.bytes_per_point, m.bytes_per_point);
+  };
   double t_1e6 = 0, t_1e7 = 0;
   for (const Case& c : cases) {
-    const Measure ours = in_child("rebay", c.kind, c.n);
+    Measure ours, peer{NAN, NAN, 0, NAN};
+    std::vector<double> ratios;
+    for (int k = 0; k < repeat; ++k) {
+      const Measure a = in_child("rebay", c.kind, c.n);
+      keep_best(ours, a, k == 0);
 #ifdef REBAY_HAVE_CGAL
-    const Measure peer = in_child("cgal", c.kind, c.n);
-#else
-    const Measure peer{NAN, NAN, 0, NAN};
+      const Measure b = in_child("cgal", c.kind, c.n);
+      keep_best(peer, b, k == 0);
+      ratios.push_back(a.cpu_seconds / b.cpu_seconds);
 #endif
-    std::printf("%-14s %9ld %8.3f %8.3f %9.3f %9.3f %7.2f %10.1f %10.1f %10ld\n", c.kind, c.n, ours.seconds,
-                peer.seconds, ours.cpu_seconds, peer.cpu_seconds, ours.cpu_seconds / peer.cpu_seconds,
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const double median = ratios.empty() ? NAN : ratios[ratios.size() / 2];
+    std::printf("%-14s %9ld %8.3f %8.3f %9.3f %9.3f %7.3f %7.3f %10.1f %10.1f %10ld\n", c.kind, c.n, ours.seconds,
+                peer.seconds, ours.cpu_seconds, peer.cpu_seconds, ours.cpu_seconds / peer.cpu_seconds, median,
                 ours.bytes_per_point, peer.bytes_per_point, ours.triangles);
     if (std::string(c.kind) == "uniform" && c.n == 1000000) t_1e6 = ours.cpu_seconds;
     if (std::string(c.kind) == "uniform" && c.n == 10000000) t_1e7 = ours.cpu_seconds;
   }
-  if (t_1e7 > 0) std::printf("t(1e7) / t(1e6) = %.2f (rebay, CPU time)\n", t_1e7 / t_1e6);
+  if (t_1e7 > 0) std::printf("t(1e7) / t(1e6) = %.2f (rebay, minimum CPU times)\n", t_1e7 / t_1e6);
   return 0;
 }
