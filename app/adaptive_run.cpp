@@ -331,6 +331,8 @@ void AdaptiveRun::adapt() {
     planar_ = PlanarMesh{};
     AdaptOptions options;
     options.mesher = config_.mesher;
+    options.coarsen_factor = config_.adaptation.coarsen_factor;
+    options.split_factor = config_.adaptation.split_factor;
     options.count_kept = false;  // compare_meshes below counts by positions, outside the timing
     adapt_stats_ = adapt_mesh(next_planar_, *next_size_, options);
   } else {

@@ -87,7 +87,7 @@ struct AdaptationOptions {
   double hmax = 0.0;                       // 0: none
   double gradation = 0.3;                  // 0: off
   double coarsen_factor = 1.6;             // local re-insertion (framework/adapt/local_adapt.hpp)
-  double split_factor = 1.5;
+  double split_factor = 1.1;               // below 2 / sqrt(3), which local_adapt's splitting needs
   double refine_limit = 4.0;               // loehner: h changes at most by this factor per cycle
   double loehner_epsilon = 0.05;           // loehner: noise filter of the indicator
   bool keep_initial_size = false;          // the estimate is at most the [size] field (never coarser)

@@ -241,7 +241,7 @@ const std::vector<ParamSpec>& adaptation_specs() {
       S::optional_param("hmax", T::Double, "largest size the estimator may ask for (> 0)"),
       S::with_default("gradation", 0.3, "g in h(x) <= h(y) + g |x - y| of the estimated field (0: off)"),
       S::with_default("coarsen_factor", 1.6, "local re-insertion: remove a vertex whose edges are shorter than h / factor"),
-      S::with_default("split_factor", 1.5, "local re-insertion: split a boundary edge longer than factor h"),
+      S::with_default("split_factor", 1.1, "local re-insertion: split a boundary edge longer than factor h"),
       S::with_default("refine_limit", 4.0, "loehner: the size changes at most by this factor per cycle"),
       S::with_default("loehner_epsilon", 0.05, "loehner: noise filter of the indicator"),
       S::with_default("keep_initial_size", false, "the estimated size is at most the [size] field's (refine only)"),
@@ -291,7 +291,9 @@ AdaptationOptions build_adaptation(const ParamTable& given) {
     a.fail("hmin", "must not exceed adaptation.hmax = " + number(o.hmax) + ", got " + number(o.hmin));
   o.gradation = in_range(a, "gradation", a.get_double("gradation", o.gradation), 0.0, 10.0);
   o.coarsen_factor = in_range(a, "coarsen_factor", a.get_double("coarsen_factor", o.coarsen_factor), 1.0, 10.0);
-  o.split_factor = in_range(a, "split_factor", a.get_double("split_factor", o.split_factor), 1.0, 10.0);
+  // Below 2 / sqrt(3) = 1.1547: a longer boundary front edge can leave the resumed front a triangle it
+  // cannot accept (framework/adapt/local_adapt.cpp, split_boundary).
+  o.split_factor = in_range(a, "split_factor", a.get_double("split_factor", o.split_factor), 1.0, 1.15);
   o.refine_limit = in_range(a, "refine_limit", a.get_double("refine_limit", o.refine_limit), 1.0, 100.0);
   o.loehner_epsilon = in_range(a, "loehner_epsilon", a.get_double("loehner_epsilon", o.loehner_epsilon), 0.0, 10.0);
   o.regenerate = a.get_bool("regenerate", o.regenerate);

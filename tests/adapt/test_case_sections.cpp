@@ -9,6 +9,7 @@
 #include "euler2d/euler_options.hpp"
 #include "pipeline/mesh_case.hpp"
 #include "adapt/estimator_fields.hpp"
+#include "adapt/local_adapt.hpp"
 
 namespace rebay {
 namespace {
@@ -106,6 +107,8 @@ TEST(CaseSections, OutOfRangeValuesNameTheRange) {
   EXPECT_NE(w.find("solver.flux: unknown flux 'roee'; did you mean 'roe'?"), std::string::npos) << w;
   const std::string n = load_error("range_n", flow_case_text("\n[adaptation]\ncycles = 2\n"));
   EXPECT_NE(n.find("adaptation.complexity"), std::string::npos) << n;  // the estimator needs a target
+  const std::string f = load_error("range_f", flow_case_text("\n[adaptation]\ncomplexity = 100\nsplit_factor = 1.5\n"));
+  EXPECT_NE(f.find("adaptation.split_factor: must be in [1, 1.15], got 1.5"), std::string::npos) << f;
   const std::string t = load_error("range_t", flow_case_text("\n[solver]\ntime = \"ssp_rk3\"\n"));
   EXPECT_NE(t.find("solver.time: the unsteady scheme ssp_rk3 needs solver.end_time > 0"), std::string::npos) << t;
 }
@@ -189,6 +192,13 @@ TEST(CaseSections, SolverDefaultsAreTheEulerSolversDefaults) {
   EXPECT_EQ(FlowOptions{}.gamma, e.gamma);
   // Every accepted boundary word is one the solver knows.
   for (const std::string& kind : known_boundary_kinds()) EXPECT_NO_THROW(euler2d::bc_kind_from_name(kind)) << kind;
+}
+
+// The [adaptation] keys of local re-insertion default to adapt_mesh's own defaults, and `rebay run`
+// passes them on to adapt_mesh (app/adaptive_run.cpp).
+TEST(CaseSections, AdaptationDefaultsAreAdaptMeshsDefaults) {
+  EXPECT_EQ(AdaptationOptions{}.coarsen_factor, AdaptOptions{}.coarsen_factor);
+  EXPECT_EQ(AdaptationOptions{}.split_factor, AdaptOptions{}.split_factor);
 }
 
 // cases/README.md documents every key: each appears as `key` in its section's part of the file.
