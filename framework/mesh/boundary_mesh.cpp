@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <unordered_map>
 
 #include "core/error.hpp"
@@ -197,6 +199,7 @@ bool inside_loop(const BoundaryMesh& bm, Index loop, const Vec2& p) {
 
 void validate_boundary(const BoundaryMesh& bm) {
   const std::size_t ne = bm.edges.size();
+  if (ne == 0) return;
   // Bucket the edges on a uniform grid about one average edge long, then test pairs per cell.
   double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY, total = 0;
   for (const BoundaryEdge& e : bm.edges) {
@@ -206,25 +209,48 @@ void validate_boundary(const BoundaryMesh& bm) {
     }
     total += (bm.points[e.b] - bm.points[e.a]).norm();
   }
-  const double cell = std::max(total / ne, 1e-300);
-  const long nx = std::clamp<long>(static_cast<long>((xmax - xmin) / cell) + 1, 1, 4096);
-  const long ny = std::clamp<long>(static_cast<long>((ymax - ymin) / cell) + 1, 1, 4096);
-  const double cx = (xmax - xmin) / nx + 1e-300, cy = (ymax - ymin) / ny + 1e-300;
-  std::vector<std::vector<Index>> cells(static_cast<std::size_t>(nx * ny));
+  // Cells about one average edge long; only occupied cells are stored, as (cell, edge) pairs sorted by
+  // cell (a dense grid would hold ~(n / pi)^2 empty cells for a circle of n edges). Long edges cover
+  // many cells: the cell grows until the pairs number at most 16 per edge.
+  double cell = std::max(total / static_cast<double>(ne), 1e-300);
   auto cell_range = [&](const Vec2& p, const Vec2& q, long& i0, long& i1, long& j0, long& j1) {
-    i0 = std::clamp<long>(static_cast<long>((std::min(p.x(), q.x()) - xmin) / cx), 0, nx - 1);
-    i1 = std::clamp<long>(static_cast<long>((std::max(p.x(), q.x()) - xmin) / cx), 0, nx - 1);
-    j0 = std::clamp<long>(static_cast<long>((std::min(p.y(), q.y()) - ymin) / cy), 0, ny - 1);
-    j1 = std::clamp<long>(static_cast<long>((std::max(p.y(), q.y()) - ymin) / cy), 0, ny - 1);
+    const double lim = 1e15;  // cell indices stay exact in a double and an int64 key
+    i0 = static_cast<long>(std::min((std::min(p.x(), q.x()) - xmin) / cell, lim));
+    i1 = static_cast<long>(std::min((std::max(p.x(), q.x()) - xmin) / cell, lim));
+    j0 = static_cast<long>(std::min((std::min(p.y(), q.y()) - ymin) / cell, lim));
+    j1 = static_cast<long>(std::min((std::max(p.y(), q.y()) - ymin) / cell, lim));
   };
+  auto count_pairs = [&] {
+    double pairs = 0;
+    for (const BoundaryEdge& e : bm.edges) {
+      long i0, i1, j0, j1;
+      cell_range(bm.points[e.a], bm.points[e.b], i0, i1, j0, j1);
+      pairs += static_cast<double>(i1 - i0 + 1) * static_cast<double>(j1 - j0 + 1);
+    }
+    return pairs;
+  };
+  while (count_pairs() > 16.0 * static_cast<double>(ne)) cell *= 2;
+  const long nx = static_cast<long>(std::min((xmax - xmin) / cell, 1e15)) + 1;
+  std::vector<std::pair<std::int64_t, Index>> pairs;
   for (std::size_t k = 0; k < ne; ++k) {
     long i0, i1, j0, j1;
     cell_range(bm.points[bm.edges[k].a], bm.points[bm.edges[k].b], i0, i1, j0, j1);
     for (long j = j0; j <= j1; ++j)
-      for (long i = i0; i <= i1; ++i) cells[j * nx + i].push_back(static_cast<Index>(k));
+      for (long i = i0; i <= i1; ++i) pairs.emplace_back(static_cast<std::int64_t>(j) * nx + i, static_cast<Index>(k));
   }
+  std::sort(pairs.begin(), pairs.end());
+  // The occupied cells in row-major order, each a run of edge ids (ascending) in edge_ids.
+  std::vector<Index> edge_ids(pairs.size());
+  std::vector<std::size_t> cell_start;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (k == 0 || pairs[k].first != pairs[k - 1].first) cell_start.push_back(k);
+    edge_ids[k] = pairs[k].second;
+  }
+  cell_start.push_back(pairs.size());
   auto loop_name = [&](Index edge) { return bm.loop_names[bm.piece2loop[bm.edges[edge].piece]]; };
-  for (const auto& bucket : cells) {
+  for (std::size_t cell_id = 0; cell_id + 1 < cell_start.size(); ++cell_id) {
+    const std::span<const Index> bucket(edge_ids.data() + cell_start[cell_id],
+                                        cell_start[cell_id + 1] - cell_start[cell_id]);
     for (std::size_t u = 0; u < bucket.size(); ++u) {
       for (std::size_t w = u + 1; w < bucket.size(); ++w) {
         const BoundaryEdge& e = bm.edges[bucket[u]];
