@@ -68,20 +68,26 @@ NacaSolve solve_naca0012(const Mesh2& mesh, EulerOptions o, const char* label) {
   return out;
 }
 
-TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
-  const Mesh2 mesh = testing::naca0012_ogrid(128, 48, 40.0);
-  EulerOptions o;
-  o.far_field_vortex = true;
-  const NacaSolve s = solve_naca0012(mesh, o, "O-grid");
+// The issue 5 bands (AGARD AR-211): CL, CD, the upper shock within (upper_lo, upper_hi) and the weaker
+// lower-surface shock ahead of it.
+void expect_agard_bands(const NacaSolve& s, double upper_lo, double upper_hi) {
   EXPECT_TRUE(s.report.converged) << s.report.stop_reason;
   EXPECT_GT(s.c.cl, 0.33);
   EXPECT_LT(s.c.cl, 0.38);
   EXPECT_GT(s.c.cd, 0.019);
   EXPECT_LT(s.c.cd, 0.027);
-  EXPECT_GT(s.x_upper, 0.60);
-  EXPECT_LT(s.x_upper, 0.67);
-  EXPECT_GT(s.x_lower, 0.25);  // the weaker lower-surface shock
+  EXPECT_GT(s.x_upper, upper_lo);
+  EXPECT_LT(s.x_upper, upper_hi);
+  EXPECT_GT(s.x_lower, 0.25);
   EXPECT_LT(s.x_lower, s.x_upper);
+}
+
+TEST(EulerAirfoil, Naca0012TransonicOnACoarseOGrid) {
+  const Mesh2 mesh = testing::naca0012_ogrid(128, 48, 40.0);
+  EulerOptions o;
+  o.far_field_vortex = true;
+  const NacaSolve s = solve_naca0012(mesh, o, "O-grid");
+  expect_agard_bands(s, 0.60, 0.67);
   // The history carries CL per iteration; the last one is the reported value.
   EXPECT_NEAR(s.last_history_cl, s.c.cl, 1e-3);
 }
@@ -96,15 +102,7 @@ TEST(EulerAirfoil, Naca0012TransonicOnARebayMesh) {
   EulerOptions o;
   o.tolerance_orders = 4.0;  // CL, CD and the shock are settled to 1e-4 by then
   const NacaSolve s = solve_naca0012(mesh, o, "rebay mesh");
-  EXPECT_TRUE(s.report.converged) << s.report.stop_reason;
-  EXPECT_GT(s.c.cl, 0.33);
-  EXPECT_LT(s.c.cl, 0.38);
-  EXPECT_GT(s.c.cd, 0.019);
-  EXPECT_LT(s.c.cd, 0.027);
-  EXPECT_GT(s.x_upper, 0.62);
-  EXPECT_LT(s.x_upper, 0.65);
-  EXPECT_GT(s.x_lower, 0.25);
-  EXPECT_LT(s.x_lower, s.x_upper);
+  expect_agard_bands(s, 0.62, 0.65);
 }
 
 }  // namespace
