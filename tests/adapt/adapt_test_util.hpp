@@ -2,6 +2,8 @@
 // mesher on simple domains.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,7 +29,8 @@ inline std::string error_of(const std::function<void()>& f) {
 
 // A fresh directory with a case.toml holding `text`.
 inline std::filesystem::path write_case(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rebay_adapt_" + name);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rebay_adapt_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "case.toml") << text;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -29,7 +30,8 @@ inline CommandResult run_rebay(const std::string& arguments) {
 
 // A fresh empty directory under the system's temporary directory.
 inline std::filesystem::path fresh_directory(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rebay_test_" + name);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rebay_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
