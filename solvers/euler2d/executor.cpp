@@ -32,4 +32,16 @@ void Executor::for_chunks(Index n, const std::function<void(Index, Index)>& body
   });
 }
 
+void Executor::for_tasks(Index n, const std::function<void(Index)>& body) const {
+  if (!arena_ || n <= 1) {
+    for (Index k = 0; k < n; ++k) body(k);
+    return;
+  }
+  arena_->arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<Index>(0, n, 1), [&](const tbb::blocked_range<Index>& r) {
+      for (Index k = r.begin(); k < r.end(); ++k) body(k);
+    });
+  });
+}
+
 }  // namespace rebay::euler2d

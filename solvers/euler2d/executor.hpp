@@ -23,6 +23,8 @@ class Executor {
   int threads() const { return threads_; }
   // Runs body(begin, end) over disjoint chunks covering [0, n), possibly concurrently.
   void for_chunks(Index n, const std::function<void(Index, Index)>& body) const;
+  // Runs body(k) for k in [0, n), each k one task, possibly concurrently (for a few large tasks).
+  void for_tasks(Index n, const std::function<void(Index)>& body) const;
 
  private:
   struct Arena;

@@ -73,11 +73,9 @@ void bfs(const Graph& g, Index root, std::vector<int>& mark, int stamp, std::vec
   }
 }
 
-}  // namespace
-
-std::vector<Index> reverse_cuthill_mckee(const Mesh2& mesh) {
-  const Index n = mesh.num_points();
-  const Graph g = vertex_graph(mesh);
+// RCM over every component of g; root = the pseudo-peripheral root of the component of vertex 0.
+std::vector<Index> rcm_of_graph(const Graph& g, Index* first_root) {
+  const auto n = static_cast<Index>(g.offset.size()) - 1;
   std::vector<Index> result;
   result.reserve(static_cast<std::size_t>(n));
   std::vector<int> mark(static_cast<std::size_t>(n), 0), done(static_cast<std::size_t>(n), 0);
@@ -94,12 +92,63 @@ std::vector<Index> reverse_cuthill_mckee(const Mesh2& mesh) {
       depth = d;
       root = far;
     }
+    if (start == 0 && first_root != nullptr) *first_root = root;
     bfs(g, root, mark, ++stamp, order, far, d);
     for (Index v : order) done[v] = 1;
     result.insert(result.end(), order.begin(), order.end());
   }
   std::reverse(result.begin(), result.end());
   return result;
+}
+
+}  // namespace
+
+std::vector<Index> reverse_cuthill_mckee(const Mesh2& mesh) { return rcm_of_graph(vertex_graph(mesh), nullptr); }
+
+DomainOrdering two_domain_ordering(const std::vector<Index>& offset, const std::vector<Index>& adj) {
+  Graph g{offset, adj};
+  const auto n = static_cast<Index>(offset.size()) - 1;
+  DomainOrdering out;
+  if (n <= 0) return out;
+  Index root = 0;
+  const std::vector<Index> rcm = rcm_of_graph(g, &root);
+  // BFS levels of the root's component (other components: level -1, put into domain B).
+  std::vector<int> level(static_cast<std::size_t>(n), -1);
+  std::vector<Index> queue{root};
+  level[root] = 0;
+  for (std::size_t q = 0; q < queue.size(); ++q)
+    for (Index k = offset[queue[q]]; k < offset[queue[q] + 1]; ++k)
+      if (level[adj[k]] < 0) {
+        level[adj[k]] = level[queue[q]] + 1;
+        queue.push_back(adj[k]);
+      }
+  const int depth = level[queue.back()];
+  std::vector<Index> count(static_cast<std::size_t>(depth) + 1, 0);
+  for (Index v : queue) ++count[level[v]];
+  // Separator level m in [1, depth - 1] balancing |levels < m| against |levels > m| (+ others).
+  int m = -1;
+  Index best = n + 1, below = count[0];
+  for (int l = 1; l < depth; ++l) {
+    const Index above = n - below - count[l];
+    const Index diff = below > above ? below - above : above - below;
+    if (diff < best) {
+      best = diff;
+      m = l;
+    }
+    below += count[l];
+  }
+  std::vector<Index> a, b, s;
+  for (Index v : rcm) {
+    if (m < 0 || (level[v] >= 0 && level[v] < m)) a.push_back(v);
+    else if (level[v] == m) s.push_back(v);
+    else b.push_back(v);
+  }
+  out.a_end = static_cast<Index>(a.size());
+  out.b_end = out.a_end + static_cast<Index>(b.size());
+  out.new2old = std::move(a);
+  out.new2old.insert(out.new2old.end(), b.begin(), b.end());
+  out.new2old.insert(out.new2old.end(), s.begin(), s.end());
+  return out;
 }
 
 Mesh2 renumber_vertices(const Mesh2& mesh, const std::vector<Index>& new2old) {
