@@ -25,16 +25,8 @@ Vec3 get_vec3(const ParamTable& t, const std::string& key) {
   return Vec3(v[0], v[1], v[2]);
 }
 
-std::filesystem::path existing_file(const ParamTable& t, const std::string& key, const std::filesystem::path& base) {
-  const std::filesystem::path file = t.get_string(key);
-  const std::filesystem::path path = file.is_absolute() ? file : base / file;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) t.fail(key, "file not found: " + path.string());
-  return path;
-}
-
 SurfaceMesh read_surface(const ParamTable& t, const std::filesystem::path& base, const std::string& marker) {
-  const std::filesystem::path path = existing_file(t, "file", base);
+  const std::filesystem::path path = t.get_existing_file("file", base);
   if (path.extension() != ".off" && path.extension() != ".OFF")
     t.fail("file", "a surface is read from an OFF file (.off), got '" + path.filename().string() + "'");
   try {

@@ -45,14 +45,6 @@ std::vector<std::string> curve_markers(const ParamTable& c, const std::string& n
   return {c.get_string("marker", name)};
 }
 
-std::filesystem::path existing_file(const ParamTable& t, const std::string& key, const std::filesystem::path& base) {
-  const std::filesystem::path file = t.get_string(key);
-  const std::filesystem::path path = file.is_absolute() ? file : base / file;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) t.fail(key, "file not found: " + path.string());
-  return path;
-}
-
 // Rotation by angle (degrees, positive = clockwise / nose up) about `origin`, then scaling.
 std::vector<Vec2> place(const std::vector<Vec2>& pts, double chord, const Vec2& origin, double angle_deg) {
   const double c = std::cos(-angle_deg * M_PI / 180.0), s = std::sin(-angle_deg * M_PI / 180.0);
@@ -123,7 +115,7 @@ BoundaryLoop build_curve(const ParamTable& c, std::size_t index, const std::file
     if (type == "naca4") {
       loop = make_naca4(name, c.get_string("digits"), chord, origin, angle);
     } else {
-      const SeligAirfoil foil = read_selig_file(existing_file(c, "file", base));
+      const SeligAirfoil foil = read_selig_file(c.get_existing_file("file", base));
       loop = make_closed_curve(name, place(foil.points, chord, origin, angle));
     }
     loop.pieces[0].marker = curve_markers(c, name, 1)[0];
@@ -283,7 +275,7 @@ Domain build_domain(const ParamTable& g, const std::filesystem::path& base_dir) 
         names[id] = pm.get_string(e.key);
       }
     }
-    const std::filesystem::path path = existing_file(g, "poly", base_dir);
+    const std::filesystem::path path = g.get_existing_file("poly", base_dir);
     return poly_to_domain(read_poly_file(path), path.string(), names);
   }
   if (!g.contains("boundary")) g.fail_table("needs [[geometry.boundary]] curves or geometry.poly");

@@ -21,13 +21,6 @@ bool has_extension(const std::filesystem::path& file, std::string_view extension
   return e == extension;
 }
 
-void require_file(const ParamTable& p, std::string_view key, const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    p.fail(key, "the file '" + p.get_string(key) + "' does not exist (tried " +
-                    std::filesystem::absolute(file, ec).string() + ")");
-}
-
 SizeFieldPtr make_background_mesh(const ParamTable& p, const SizeFieldContext& context,
                                   const SizeFieldRegistry&) {
   const bool has_points = p.contains("points"), has_file = p.contains("file");
@@ -42,8 +35,7 @@ SizeFieldPtr make_background_mesh(const ParamTable& p, const SizeFieldContext& c
       p.fail("points", e.what());
     }
   } else {
-    const std::filesystem::path file = context.resolve(p.get_string("file"));
-    require_file(p, "file", file);
+    const std::filesystem::path file = p.get_existing_file("file", context.base_dir);
     try {
       if (has_extension(file, ".vtu")) {
         VtuPointScalar vtu = read_vtu_point_scalar(file, p.get_string("array"));
@@ -87,8 +79,7 @@ SizeFieldPtr make_formula(const ParamTable& p, const SizeFieldContext& context,
 
 SizeFieldPtr make_openvdb(const ParamTable& p, const SizeFieldContext& context,
                           const SizeFieldRegistry&) {
-  const std::filesystem::path file = context.resolve(p.get_string("file"));
-  require_file(p, "file", file);
+  const std::filesystem::path file = p.get_existing_file("file", context.base_dir);
   try {
     return read_vdb_size_field(file, p.get_string("grid"));
   } catch (const Error& e) {

@@ -264,6 +264,16 @@ double ParamTable::get_positive(std::string_view key, double fallback) const {
   return contains(key) ? get_positive(key) : fallback;
 }
 
+std::filesystem::path ParamTable::get_existing_file(std::string_view key, const std::filesystem::path& base_dir) const {
+  const std::filesystem::path file = get_string(key);
+  const std::filesystem::path path = file.is_absolute() ? file : base_dir / file;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    fail(key, "the file '" + file.string() + "' does not exist (tried " +
+                  std::filesystem::absolute(path, ec).string() + ")");
+  return path;
+}
+
 void ParamTable::validate(std::span<const ParamSpec> specs) const {
   std::vector<std::string> known;
   known.reserve(specs.size());

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
@@ -130,6 +131,9 @@ class ParamTable {
   // A finite number > 0 (the commonest constraint: sizes, lengths); otherwise an Error.
   double get_positive(std::string_view key) const;
   double get_positive(std::string_view key, double fallback) const;
+  // A string naming an existing regular file; a relative name resolves against `base_dir` (the case
+  // directory). Otherwise an Error "<table.key>: the file '<name>' does not exist (tried <absolute path>)".
+  std::filesystem::path get_existing_file(std::string_view key, const std::filesystem::path& base_dir) const;
 
   // Throws rebay::Error "<location>: <table.key>: <message>".
   [[noreturn]] void fail(std::string_view key, std::string_view message) const;

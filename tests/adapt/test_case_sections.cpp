@@ -146,7 +146,9 @@ h = 0.1
 )";
   const std::string e = load_error("missing", text);
   EXPECT_NE(e.find("case.toml:3:"), std::string::npos) << e;
-  EXPECT_NE(e.find("geometry.boundary[1].file: file not found: "), std::string::npos) << e;
+  EXPECT_NE(e.find("geometry.boundary[1].file: the file 'no_such_airfoil.dat' does not exist (tried /"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("no_such_airfoil.dat"), std::string::npos) << e;
 }
 

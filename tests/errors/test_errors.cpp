@@ -103,7 +103,8 @@ TEST(Errors, OutOfRangeValue) {
 
 TEST(Errors, MissingFileNamedByTheCase) {
   const BadInput in("missing_file", "[[geometry.boundary]]\nname = \"foil\"\ntype = \"selig\"\nfile = \"no_such.dat\"\n" + kUniform);
-  in.expect(in.mesh(), 1, {in.case_file() + ":4:", "geometry.boundary[1].file: file not found: " + (in.dir / "no_such.dat").string()});
+  in.expect(in.mesh(), 1, {in.case_file() + ":4:", "geometry.boundary[1].file: the file 'no_such.dat' does not exist (tried " +
+                                                        (in.dir / "no_such.dat").string() + ")"});
 }
 
 TEST(Errors, MissingCaseDirectory) {

@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "core/params.hpp"
@@ -39,6 +43,24 @@ TEST(Params, ErrorsNameFileLineColumnAndKey) {
             "case.toml:13:8: size.name: must be a string, got a number (3.5)");
   EXPECT_NE(error_of([&] { t.get_double("absent"); }).find("case.toml:11:1: size: the key 'absent'"),
             std::string::npos);
+}
+
+TEST(Params, ExistingFileResolvesAgainstTheCaseDirectory) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rebay_params_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "data");
+  std::ofstream(dir / "data" / "here.txt") << "x\n";
+  ParamTable t("size", {"case.toml", 2, 1});
+  t.set("file", "data/here.txt", {"case.toml", 3, 8}).set("absolute", (dir / "data" / "here.txt").string());
+  t.set("gone", "data/gone.txt", {"case.toml", 4, 8}).set("folder", "data", {"case.toml", 5, 8});
+  EXPECT_EQ(t.get_existing_file("file", dir), dir / "data" / "here.txt");
+  EXPECT_EQ(t.get_existing_file("absolute", "/elsewhere"), dir / "data" / "here.txt");
+  EXPECT_EQ(error_of([&] { t.get_existing_file("gone", dir); }),
+            "case.toml:4:8: size.gone: the file 'data/gone.txt' does not exist (tried " +
+                (dir / "data" / "gone.txt").string() + ")");
+  EXPECT_NE(error_of([&] { t.get_existing_file("folder", dir); }).find("size.folder: the file 'data' does not exist"),
+            std::string::npos);  // a directory is not a file
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Params, ValidateSuggestsClosestKeyAndChecksTypes) {
