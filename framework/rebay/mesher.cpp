@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
+#include "rebay/bucket_queue.hpp"
 #include "rebay/front_queue.hpp"
 #include "rebay/renumber.hpp"
 #include "rebay/smoothing.hpp"
@@ -92,7 +93,7 @@ class Generator {
       return false;
     }
     for (Index t : inserter_.deleted_triangles()) {
-      queue_.erase(t);
+      front_erase(t);
       status_[t] = Status::kUnset;
     }
     inserter_.retriangulate_cavity(v);
@@ -139,7 +140,7 @@ class Generator {
   // triangle is classified: the front key is rho (the paper) or rho / f.
   void set_size(Index t, double rho, double f_local) {
     double key = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
-    if (quantise_) key = std::floor(levels_ * key) / levels_;
+    if (quantise_) key = std::floor(levels_ * key);  // the level; the bucket queue's order is the same
     sizes_[t] = {rho, key};
   }
 
@@ -152,10 +153,10 @@ class Generator {
     if (active) {
       if (status_[t] != Status::kActive) {
         status_[t] = Status::kActive;
-        queue_.push(t, sizes_[t].key, quantise_ ? tri_.num_vertices() : 0);
+        front_push(t, sizes_[t].key, quantise_ ? tri_.num_vertices() : 0);
       }
     } else {
-      if (status_[t] == Status::kActive) queue_.erase(t);
+      if (status_[t] == Status::kActive) front_erase(t);
       status_[t] = Status::kWaiting;
     }
   }
@@ -174,9 +175,27 @@ class Generator {
     status_[t] = rho < options_.delta * f_m ? Status::kAccepted : Status::kWaiting;
   }
 
+  // The front of method 2: buckets for quantised keys (rebay/bucket_queue.hpp), else the heap.
+  void front_push(Index t, double key, Index stamp) {
+    if (buckets_on_) {
+      buckets_.push(t, key, stamp);
+    } else {
+      queue_.push(t, key, stamp);
+    }
+  }
+  void front_erase(Index t) {
+    if (buckets_on_) {
+      buckets_.erase(t);
+    } else {
+      queue_.erase(t);
+    }
+  }
+  bool front_empty() const { return buckets_on_ ? buckets_.empty() : queue_.empty(); }
+  Index front_top() { return buckets_on_ ? buckets_.top() : queue_.top(); }
+
   void accept(Index t) {
     status_[t] = Status::kAccepted;
-    queue_.erase(t);
+    front_erase(t);
     for (int k = 0; k < 3; ++k) update_activity(tri_.tri2tri[3 * t + k]);
   }
 
@@ -195,8 +214,8 @@ class Generator {
     }
     for (Index t = 0; t < tri_.num_triangles(); ++t) update_activity(t);
 
-    while (!queue_.empty()) {
-      const Index t = queue_.top();
+    while (!front_empty()) {
+      const Index t = front_top();
       // The shortest edge PQ shared with an accepted or external neighbour.
       int best = -1;
       double best_length = INFINITY;
@@ -257,7 +276,9 @@ class Generator {
   // Quantised relative keys, ties newest-first (MesherOptions::front_key_levels).
   bool quantise_ = options_.front_order == FrontOrder::kRelativeCircumradius && options_.front_key_levels > 0;
   double levels_ = options_.front_key_levels;
+  bool buckets_on_ = quantise_ && options_.method == MeshMethod::kVoronoiSegment;
   FrontQueue queue_;
+  BucketQueue buckets_;
 };
 
 }  // namespace
