@@ -151,7 +151,7 @@ class DelaunayInserter {
 
   // Inserts vertex v with the walk starting at the last star; returns kNone, or the vertex that v
   // duplicates (then nothing changes).
-  Index insert(Index v) {
+  Index insert(Index v, const double* next) {
     const double* p = point(v);
     const Index t = locate(p, hint_);
     const Index* tv = V_ + 3 * t;
@@ -159,12 +159,13 @@ class DelaunayInserter {
       if (tv[k] >= 0 && point(tv[k])[0] == p[0] && point(tv[k])[1] == p[1]) return tv[k];
     }
     find_cavity(p, t);
-    retriangulate(v);
+    retriangulate(v, next);
     return kNone;
   }
 
  private:
   static constexpr Index kNext3[3] = {1, 2, 0};  // next3() as a table: no branch
+  static constexpr Index kFirstOther[3] = {1, 0, 0}, kSecondOther[3] = {2, 2, 1};  // the edges != k
   struct Edge {
     Index a, b;     // in the cavity's CCW order
     Index outside;  // the kept triangle's edge across it, 4 n + j
@@ -183,32 +184,40 @@ class DelaunayInserter {
   }
 
   // A live triangle containing p (closed), or the ghost whose hull edge p lies strictly beyond.
-  // Edges are tried in slot order, the one entered by skipped.
+  // Edges are tried in slot order, the one entered by skipped. After the first triangle that leaves
+  // two: both orientations are computed (independent work) and the step is chosen without a branch
+  // on their signs, which are close to random.
   Index locate(const double* p, Index t) const {
     const Index* V = V_;
     const Index* N = N_;
-    Index from = 3;  // no edge: the first step tries all three
     if (V[3 * t + 2] == kInfinite) t = N[3 * t + 2] >> 2;
+    Index from;
+    {
+      const Index* v = V + 3 * t;
+      const Index* n = N + 3 * t;
+      const double* a = point(v[0]);
+      const double* b = point(v[1]);
+      const double* c = point(v[2]);
+      const int o0 = Pred::orient(b, c, p), o1 = Pred::orient(c, a, p), o2 = Pred::orient(a, b, p);
+      if ((o0 >= 0) & (o1 >= 0) & (o2 >= 0)) return t;
+      const Index next = o0 < 0 ? n[0] : (o1 < 0 ? n[1] : n[2]);
+      t = next >> 2, from = next & 3;
+    }
     // The step cap only guards against a corrupted structure.
     for (std::int64_t step = 0, cap = 16 + 4 * std::int64_t{used_}; step < cap; ++step) {
       const Index* v = V + 3 * t;
       if (v[2] == kInfinite) return t;
       const Index* n = N + 3 * t;
-      // The next triangle is one of the neighbours: start loading their vertices now.
-      for (int k = 0; k < 3; ++k) __builtin_prefetch(V + 3 * (n[k] >> 2));
-      const double* a = point(v[0]);
-      const double* b = point(v[1]);
-      const double* c = point(v[2]);
-      Index next;
-      if (from != 0 && Pred::orient(b, c, p) < 0) {
-        next = n[0];
-      } else if (from != 1 && Pred::orient(c, a, p) < 0) {
-        next = n[1];
-      } else if (from != 2 && Pred::orient(a, b, p) < 0) {
-        next = n[2];
-      } else {
-        return t;
-      }
+      const Index k1 = kFirstOther[from], k2 = kSecondOther[from];  // k1 < k2, both != from
+      // The next triangle is one of the two neighbours: start loading their vertices now.
+      __builtin_prefetch(V + 3 * (n[k1] >> 2));
+      __builtin_prefetch(V + 3 * (n[k2] >> 2));
+      // Edge k is (v[k + 1], v[k + 2]); p is beyond it if that edge and p turn clockwise.
+      const int o1 = Pred::orient(point(v[kNext3[k1]]), point(v[kNext3[kNext3[k1]]]), p);
+      const int o2 = Pred::orient(point(v[kNext3[k2]]), point(v[kNext3[kNext3[k2]]]), p);
+      if ((o1 >= 0) & (o2 >= 0)) return t;
+      const Index take2 = -static_cast<Index>(o1 >= 0);  // all ones: cross edge k2
+      const Index next = (n[k1] & ~take2) | (n[k2] & take2);
       t = next >> 2, from = next & 3;
     }
     REBAY_FAIL("Delaunay: the walk did not terminate (corrupted triangulation?)");
@@ -248,6 +257,7 @@ class DelaunayInserter {
     const Index* V = V_;
     const Index* N = N_;
     std::size_t nc = 1, nb = 0, ns = 3;
+    Index ghost = 0;  // negative if a boundary edge has the infinite vertex
     Index* cavity = cavity_.data();
     Edge* boundary = boundary_.data();
     Pending* stack = stack_.data();
@@ -277,18 +287,21 @@ class DelaunayInserter {
         stack[ns++] = {n, j1, d1};
       } else {
         const Index k1 = kNext3[k];
-        boundary[nb++] = {V[3 * t + k1], V[3 * t + kNext3[k1]], e};
+        const Index a = V[3 * t + k1], b = V[3 * t + kNext3[k1]];
+        boundary[nb++] = {a, b, e};
+        ghost |= a | b;
       }
     }
     num_cavity_ = nc;
     num_boundary_ = nb;
+    hull_ = ghost < 0;
   }
 
   // The star of v over the cavity's boundary loop: triangle i is (a_i, b_i, v) with the slot of
   // edge (a_i, b_i) at o_i = 2, or rotated so that kInfinite sits in slot 2 (o_i = 1 if a_i is
   // infinite, 0 if b_i is); its edge (b_i, v) at o_i + 1 faces triangle i + 1's edge (v, a_{i+1})
   // at o_{i+1} + 2 (slots mod 3).
-  void retriangulate(Index v) {
+  void retriangulate(Index v, const double* q) {
     const std::size_t m = num_boundary_;
     REBAY_CHECK(m == num_cavity_ + 2,
                 "Delaunay: a cavity of " << num_cavity_ << " triangles has " << m << " boundary edges");
@@ -300,6 +313,38 @@ class DelaunayInserter {
     boundary[m] = boundary[0];
     Index* V = V_;
     Index* N = N_;
+    if (!hull_) [[likely]] {
+      // No ghost in the star: every o_i is 2, so triangle i is (a_i, b_i, v) with neighbours
+      // (i + 1 across (b_i, v) at its slot 1, i - 1 across (v, a_i) at its slot 0, the outside).
+      // The next walk starts in the star triangle whose wedge at v holds the next point q (a
+      // plain floating-point test, without branches: any start is correct, this one is usually
+      // the closest, which halves the walk).
+      const double* pv = point(v);
+      const double qx = q[0] - pv[0], qy = q[1] - pv[1];
+      auto left_of = [&](Index a) -> Index {  // 1 if q is on or left of the ray v -> a
+        const double* pa = point(a);
+        return static_cast<Index>((pa[0] - pv[0]) * qy - (pa[1] - pv[1]) * qx >= 0.0);
+      };
+      Index hint = slot[0];
+      Index left_a = left_of(boundary[0].a);
+      Index t_prev = slot[m - 1];
+      for (std::size_t i = 0; i < m; ++i) {
+        const Edge& e = boundary[i];
+        const Index t = slot[i], t_next = slot[i + 1];
+        Index* tv = V + 3 * t;
+        Index* tn = N + 3 * t;
+        tv[0] = e.a, tv[1] = e.b, tv[2] = v;
+        tn[0] = 4 * t_next + 1, tn[1] = 4 * t_prev, tn[2] = e.outside;
+        N[3 * (e.outside >> 2) + (e.outside & 3)] = 4 * t + 2;
+        const Index left_b = left_of(e.b);  // e.b is the next edge's a
+        const Index pick = -(left_a & (1 - left_b));  // all ones or 0
+        left_a = left_b;
+        hint = (t & pick) | (hint & ~pick);
+        t_prev = t;
+      }
+      hint_ = hint;
+      return;
+    }
     auto out_slot = [](const Edge& e) -> Index {
       return 2 - (e.a == kInfinite) - 2 * (e.b == kInfinite);
     };
@@ -329,6 +374,7 @@ class DelaunayInserter {
   Index used_, capacity_;
   Index hint_ = 0;
   std::size_t scratch_ = 0, num_cavity_ = 0, num_boundary_ = 0;
+  bool hull_ = false;  // does the last cavity's boundary touch the infinite vertex?
   Index edge_[12] = {};
   std::vector<Index> cavity_;
   std::vector<Edge> boundary_;
@@ -342,7 +388,7 @@ void insert_all(Triangulation& tri, Index i1, Index i2, const std::vector<Index>
   DelaunayInserter<Pred> inserter(tri, 4, tri.num_triangles());
   for (Index i = 1; i < n; ++i) {
     if (i == i1 || i == i2) continue;
-    const Index other = inserter.insert(i);
+    const Index other = inserter.insert(i, tri.points[i + 1 < n ? i + 1 : i].data());
     if (other != kNone) result.duplicates.emplace_back(order[i], order[other]);
   }
   const Index used = inserter.finish();
