@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
@@ -75,6 +76,7 @@ class Generator {
       REBAY_FAIL("the mesh would exceed " << options_.max_points
                                           << " points; raise the limit or coarsen the size field");
     }
+    if (stats_.inserted >= next_runaway_check_) check_runaway();
     const Index v = tri_.num_vertices();
     tri_.points.push_back(x);
     const Index seed = inserter_.locate(x, must_delete);
@@ -104,6 +106,43 @@ class Generator {
     return true;
   }
 
+  // ---- The runaway guard ----
+  // A correct run inserts about as many points as the size field asks for: with triangles of
+  // circumradius near f, some 0.5-0.8 per equilateral triangle of circumradius f(centroid) that
+  // fits in the domain. A wrong circumradius (e.g. one that never lets a triangle be accepted) would
+  // insert points forever instead, so after kRunawayFactor times that estimate (plus slack for
+  // small angles and thin gaps) the run stops with an error. The estimate starts from the boundary
+  // triangulation, which undersamples a graded field, so at the limit it is recomputed on the
+  // current mesh (one size query per triangle, at most once per doubling of the limit) before the
+  // guard fires; it cannot change a run that finishes below the limit.
+  static constexpr double kRunawayFactor = 8.0;
+  static double equilateral_triangles(double area, double f_local) {
+    return area / (0.75 * std::sqrt(3.0) * f_local * f_local);  // the equilateral triangle has 3 sqrt(3) / 4 f^2
+  }
+  double runaway_limit(double expected_triangles) const {
+    const double slack = 1000.0 + 10.0 * static_cast<double>(tri_.num_vertices() - stats_.inserted);
+    return kRunawayFactor * expected_triangles + slack;
+  }
+  void set_runaway_estimate(double expected_triangles) {
+    next_runaway_check_ = static_cast<std::int64_t>(std::min(runaway_limit(expected_triangles), 9e18));
+  }
+  void check_runaway() {
+    ++stats_.guard_recounts;
+    double expected = 0.0;
+    for (Index t = 0; t < tri_.num_triangles(); ++t) {
+      if (!interior(t)) continue;
+      const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
+      expected += equilateral_triangles(std::abs(signed_area(a, b, c)), f((a + b + c) / 3.0));
+    }
+    const double limit = runaway_limit(expected);
+    REBAY_CHECK(static_cast<double>(stats_.inserted) < limit,
+                "the mesher has inserted " << stats_.inserted << " points where size field '" << size_.name()
+                                           << "' asks for about " << expected
+                                           << " triangles: stopped (a wrong circumradius, or a size field "
+                                              "that is not the same function from call to call?)");
+    next_runaway_check_ = std::max(2 * stats_.inserted, static_cast<std::int64_t>(std::min(limit, 9e18)));
+  }
+
   // ---- Method 1, section 5 ----
   double alpha(Index t, Vec2& centre) const {
     const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
@@ -113,11 +152,15 @@ class Generator {
 
   void run_voronoi_vertex() {
     Vec2 centre;
+    double expected = 0.0;
     for (Index t = 0; t < tri_.num_triangles(); ++t) {
       if (!interior(t)) continue;
       const double a = alpha(t, centre);
       if (a >= 1.0) queue_.push(t, a);
+      const double rho = (centre - vertex_point(t, 0)).norm();
+      expected += equilateral_triangles(std::abs(signed_area(vertex_point(t, 0), vertex_point(t, 1), vertex_point(t, 2))), rho / a);
     }
+    set_runaway_estimate(expected);
     while (!queue_.empty()) {
       const Index top = queue_.pop();
       alpha(top, centre);
@@ -138,6 +181,9 @@ class Generator {
 
   // The circumradius and the local prescribed circumradius of a triangle, cached per slot when the
   // triangle is classified: the front key is rho (the paper) or rho / f.
+  double circumradius_of(const Vec2& a, const Vec2& b, const Vec2& c) const {
+    return options_.testing_circumradius ? options_.testing_circumradius(a, b, c) : circumradius(a, b, c);
+  }
   void set_size(Index t, double rho, double f_local) {
     double key = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
     if (quantise_) key = std::floor(levels_ * key);  // the level; the bucket queue's order is the same
@@ -169,7 +215,7 @@ class Generator {
     const Index i = tri_.tri2vert[3 * t + next3(k)], j = tri_.tri2vert[3 * t + prev3(k)];
     // The triangle on the front edge PQ that the point was placed from: f(M) is already known.
     const bool on_pq = (i == pq_[0] && j == pq_[1]) || (i == pq_[1] && j == pq_[0]);
-    const double rho = circumradius(a, b, c);
+    const double rho = circumradius_of(a, b, c);
     const double f_m = on_pq ? f_pq_ : f(0.5 * (tri_.points[i] + tri_.points[j]));
     set_size(t, rho, f_m);
     status_[t] = rho < options_.delta * f_m ? Status::kAccepted : Status::kWaiting;
@@ -201,6 +247,7 @@ class Generator {
 
   void run_voronoi_segment() {
     // Section 6, step 3: classify the boundary triangulation's internal triangles.
+    double expected = 0.0;
     for (Index t = 0; t < tri_.num_triangles(); ++t) {
       if (!interior(t)) continue;
       if (initial_.accepted && (*initial_.accepted)[t]) {
@@ -208,10 +255,12 @@ class Generator {
         continue;
       }
       const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
-      const double rho = circumradius(a, b, c), f_c = initial_.f ? (*initial_.f)[t] : f((a + b + c) / 3.0);
+      const double rho = circumradius_of(a, b, c), f_c = initial_.f ? (*initial_.f)[t] : f((a + b + c) / 3.0);
+      expected += equilateral_triangles(std::abs(signed_area(a, b, c)), f_c);
       set_size(t, rho, f_c);
       status_[t] = !initial_.accepted && rho < options_.delta * f_c ? Status::kAccepted : Status::kWaiting;
     }
+    set_runaway_estimate(expected);
     for (Index t = 0; t < tri_.num_triangles(); ++t) update_activity(t);
 
     while (!front_empty()) {
@@ -273,6 +322,7 @@ class Generator {
   std::vector<SlotSize> sizes_;
   Index pq_[2] = {kNone, kNone};   // method 2: the front edge of the current insertion and f at its midpoint
   double f_pq_ = 0.0;
+  std::int64_t next_runaway_check_ = std::numeric_limits<std::int64_t>::max();
   // Quantised relative keys, ties newest-first (MesherOptions::front_key_levels).
   bool quantise_ = options_.front_order == FrontOrder::kRelativeCircumradius && options_.front_key_levels > 0;
   double levels_ = options_.front_key_levels;

@@ -53,6 +53,10 @@ struct MesherOptions {
   bool flip_after_smoothing = true;
   // Refuse more points than this (a runaway size field); 0 = no limit.
   std::int64_t max_points = 0;
+  // Tests of the runaway guard only: replaces the circumradius of method 2's acceptance test and
+  // front key (nullptr: geometry's circumradius()). The guard stops a run whose point count exceeds
+  // 8 times the size field's estimate (rebay/mesher.cpp), which a correct circumradius never does.
+  double (*testing_circumradius)(const Vec2& a, const Vec2& b, const Vec2& c) = nullptr;
   // Called now and then with the number of points inserted so far (progress display).
   std::function<void(std::int64_t points)> progress;
 };
@@ -64,6 +68,7 @@ struct MesherStats {
   std::int64_t recovery_points = 0;  // boundary points added to recover boundary edges
   std::int64_t smoothing_moves = 0;
   std::int64_t flips = 0;
+  std::int64_t guard_recounts = 0;   // runaway guard: estimates recomputed on the current mesh
   double seconds_boundary = 0, seconds_insert = 0, seconds_smooth = 0;
 };
 
