@@ -1,7 +1,10 @@
 #include "delaunay/delaunay.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <span>
 
 
 #include "core/error.hpp"
@@ -35,18 +38,22 @@ std::vector<std::pair<Index, Index>> find_duplicates_by_sorting(const std::vecto
   return out;
 }
 
-// values[i] <- values[order[i]] (gather). Out of place: nothing else is allocated yet, and the
-// independent reads overlap their cache misses (following the permutation's cycles would not).
-void gather(std::vector<Vec2>& values, const std::vector<Index>& order) {
+// values[i] <- values[order[i]] (gather), through `stage` (at least 4 words per point, contents
+// overwritten): the independent reads overlap their cache misses (following the permutation's
+// cycles would not), and the copy back is sequential. The stage is a triangle array that is not
+// filled yet, so no new pages are touched.
+void gather(std::vector<Vec2>& values, const std::vector<Index>& order, std::span<Index> stage) {
   const std::size_t n = values.size();
-  std::vector<Vec2> out(n);
+  if (n == 0) return;
+  double* d = values.data()->data();  // x0 y0 x1 y1 ... (Vec2 is two packed doubles)
+  auto* out = reinterpret_cast<std::byte*>(stage.data());
   // Reads at random over the input: prefetch a few iterations ahead (more misses in flight).
   constexpr std::size_t kAhead = 16;
   for (std::size_t i = 0; i < n; ++i) {
-    if (i + kAhead < n) __builtin_prefetch(values.data() + order[i + kAhead]);
-    out[i] = values[static_cast<std::size_t>(order[i])];
+    if (i + kAhead < n) __builtin_prefetch(d + 2 * static_cast<std::size_t>(order[i + kAhead]));
+    std::memcpy(out + 16 * i, d + 2 * static_cast<std::size_t>(order[i]), 16);
   }
-  values.swap(out);
+  std::memcpy(d, out, 16 * n);
 }
 
 // values[order[i]] <- values[i] (scatter): the inverse of gather(). By then the triangulation is
@@ -70,11 +77,11 @@ void scatter(std::vector<Vec2>& values, const std::vector<Index>& order) {
   for (std::size_t i = 0; i < n; ++i) d[2 * i] = x[i];
 }
 
-// The first real triangle and its three ghosts (see the convention in triangulation.hpp).
+// The first real triangle and its three ghosts in slots 0-3 (see the convention in
+// triangulation.hpp).
 void make_initial_triangle(Triangulation& tri, Index a, Index b, Index c) {
   if (orient2d(tri.points[a], tri.points[b], tri.points[c]) < 0) std::swap(b, c);
-  const Index t = tri.allocate_triangle();
-  const Index g0 = tri.allocate_triangle(), g1 = tri.allocate_triangle(), g2 = tri.allocate_triangle();
+  const Index t = 0, g0 = 1, g1 = 2, g2 = 3;
   tri.set_triangle(t, a, b, c, g0, g1, g2);
   tri.set_triangle(g0, c, b, kInfinite, g2, g1, t);  // outside edge (b, c)
   tri.set_triangle(g1, a, c, kInfinite, g0, g2, t);  // outside edge (c, a)
@@ -266,13 +273,16 @@ class DelaunayInserter {
     bool c0, c1;
     in_conflict_pair(V + 3 * (sn[0] >> 2), V + 3 * (sn[1] >> 2), p, c0, c1);
     const bool c2 = in_conflict(V + 3 * (sn[2] >> 2), p);
-    stack[0] = {seed, 2, c2}, stack[1] = {seed, 1, c1}, stack[2] = {seed, 0, c0};
-    while (ns != 0) {
+    // The item at hand stays in registers; only the second edge of an expanded triangle waits on
+    // the stack (its first edge is the next item).
+    stack[0] = {seed, 2, c2}, stack[1] = {seed, 1, c1};
+    ns = 2;
+    Pending top = {seed, 0, c0};
+    for (;;) {
       if (nc + 2 > scratch_) [[unlikely]] {
         grow(2 * scratch_);
         cavity = cavity_.data(), boundary = boundary_.data(), stack = stack_.data();
       }
-      const Pending top = stack[--ns];
       const Index t = top.t, k = top.k;
       const Index e = N[3 * t + k];
       if (top.conflict) {
@@ -284,12 +294,14 @@ class DelaunayInserter {
         in_conflict_pair(V + 3 * (nn[j1] >> 2), V + 3 * (nn[j2] >> 2), p, d1, d2);
         cavity[nc++] = n;
         stack[ns++] = {n, j2, d2};
-        stack[ns++] = {n, j1, d1};
+        top = {n, j1, d1};
       } else {
         const Index k1 = kNext3[k];
         const Index a = V[3 * t + k1], b = V[3 * t + kNext3[k1]];
         boundary[nb++] = {a, b, e};
         ghost |= a | b;
+        if (ns == 0) break;
+        top = stack[--ns];
       }
     }
     num_cavity_ = nc;
@@ -403,11 +415,23 @@ DelaunayResult delaunay_triangulate(std::vector<Vec2> points) {
   Triangulation& tri = result.tri;
   tri.points = std::move(points);
   const Index n = tri.num_vertices();
+  // With the ghosts: 4 slots for the first triangle, 2 more per inserted point (a cavity of c
+  // triangles becomes a star of c + 2). Sized up front (trimmed to the used count at the end) and
+  // lent first to the spatial sort and the gather as their working memory (6 words per point
+  // each), so that the pages touched are about the peak: 48 bytes per point for the triangles, 4
+  // for the order, 8 for the scatter's scratch.
+  // No transparent huge pages (MADV_HUGEPAGE, tried): on the benchmark machine their faults (2 MiB
+  // zeroed, compaction) cost more system time than the TLB misses they save. 1e7 points: 1.6-1.8 s
+  // of system time with them, 0.5 s without, total CPU 5.6 s against 4.3 s (medians of 3); at 1e6
+  // the difference was within 5% either way.
+  const std::size_t slots = n >= 3 ? 4 + 2 * static_cast<std::size_t>(n - 3) : 0;
+  tri.tri2vert.resize(3 * slots);
+  tri.tri2tri.resize(3 * slots);
   // Insert in BRIO order, with the points themselves stored in that order while triangulating so
   // that consecutive insertions touch neighbouring memory (the input order is often random).
   // Vertex ids are mapped back to input ids at the end.
-  const std::vector<Index> order = brio_order(tri.points);
-  gather(tri.points, order);
+  const std::vector<Index> order = brio_order(tri.points, tri.tri2vert);
+  if (n >= 3) gather(tri.points, order, tri.tri2tri);
 
   // The first three points in insertion order that span a triangle.
   Index i1 = kNone, i2 = kNone;
@@ -416,24 +440,14 @@ DelaunayResult delaunay_triangulate(std::vector<Vec2> points) {
   for (Index i = (i1 == kNone ? n : i1 + 1); i < n && i2 == kNone; ++i)
     if (orient2d(tri.points[0], tri.points[i1], tri.points[i]) != 0) i2 = i;
   if (i2 == kNone) {
-    scatter(tri.points, order);
+    std::vector<Index>().swap(tri.tri2vert);
+    std::vector<Index>().swap(tri.tri2tri);
+    if (n >= 3) scatter(tri.points, order);
     result.dimension = (i1 == kNone) ? 0 : 1;
     result.duplicates = find_duplicates_by_sorting(tri.points);
     return result;
   }
-
-  // With the ghosts: 4 slots for the first triangle, 2 more per inserted point (a cavity of c
-  // triangles becomes a star of c + 2). Sized up front; trimmed to the used count at the end.
-  const std::size_t slots = 4 + 2 * static_cast<std::size_t>(n - 3);
-  // No transparent huge pages (MADV_HUGEPAGE, tried): on the benchmark machine their faults (2 MiB
-  // zeroed, compaction) cost more system time than the TLB misses they save. 1e7 points: 1.6-1.8 s
-  // of system time with them, 0.5 s without, total CPU 5.6 s against 4.3 s (medians of 3); at 1e6
-  // the difference was within 5% either way.
-  tri.tri2vert.reserve(3 * slots);
-  tri.tri2tri.reserve(3 * slots);
   make_initial_triangle(tri, 0, i1, i2);
-  tri.tri2vert.resize(3 * slots);
-  tri.tri2tri.resize(3 * slots);
   const double* coords = tri.points.data()->data();
   if (tame_coordinates({coords, 2 * static_cast<std::size_t>(n)})) {
     insert_all<TamePredicates>(tri, i1, i2, order, result);

@@ -20,6 +20,10 @@ std::vector<Index> hilbert_order(std::span<const Vec2> points);
 
 // The BRIO permutation: deterministic (the rounds come from a hash of the index).
 std::vector<Index> brio_order(std::span<const Vec2> points);
+// The same permutation, with `scratch` (if it has at least 4 words per point; its contents are
+// overwritten) in place of the sort's own working memory: delaunay_triangulate lends it the
+// triangle arrays before it fills them, so that no extra pages are touched.
+std::vector<Index> brio_order(std::span<const Vec2> points, std::span<Index> scratch);
 
 // 3D (the tetrahedral mesher): index of (x, y, z) in [0, 2^bits)^3 along the Hilbert curve
 // (Skilling's transform, 3 * bits <= 63), and the same two orders over a 3D point set.

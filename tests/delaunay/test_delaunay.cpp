@@ -195,6 +195,19 @@ TEST(SpatialSort, BrioIsAPermutation) {
   EXPECT_EQ(*s.rbegin(), static_cast<Index>(p.size()) - 1);
 }
 
+TEST(SpatialSort, BrioWithScratchIsTheSameOrder) {
+  // delaunay_triangulate lends brio_order a triangle array as working memory: same permutation,
+  // and a scratch that is too small is not used.
+  for (const int n : {1, 7, 5000, 70000}) {
+    const auto p = testing::uniform_points(n, 11);
+    const auto words = static_cast<std::size_t>(4 * n);
+    std::vector<Index> scratch(words, kNone), small(words - 1, 5);
+    EXPECT_EQ(brio_order(p, scratch), brio_order(p));
+    EXPECT_EQ(brio_order(p, small), brio_order(p));
+    EXPECT_TRUE(std::all_of(small.begin(), small.end(), [](Index v) { return v == 5; }));
+  }
+}
+
 TEST(SpatialSort, HilbertIndexVisitsNeighbours) {
   // Consecutive Hilbert indices are grid neighbours: the defining property of the curve. Odd and
   // even bit counts (the index is computed two levels at a time, an odd top level alone).
