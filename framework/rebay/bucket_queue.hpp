@@ -35,15 +35,16 @@ class BucketQueue {
   bool contains(Index t) const { return t < static_cast<Index>(node_.size()) && node_[t].level != kNone; }
 
   // Reserves the per-slot table for slots below n.
-  void reserve_slots(std::size_t n) {
-    if (node_.size() < n) node_.resize(n, Node{});
-  }
+  void reserve_slots(std::size_t n) { node_.reserve(n); }
 
   // Inserts t (not queued yet) at `level` = floor(levels * key) >= 0, with `stamp`.
   void push(Index t, double level, Index stamp) {
     REBAY_CHECK(level >= 0, "front queue: key level " << level << " of triangle " << t
                                                       << " (a circumradius or size that is not finite?)");
-    if (t >= static_cast<Index>(node_.size())) node_.resize(static_cast<std::size_t>(t) * 3 / 2 + 64, Node{});
+    if (t >= static_cast<Index>(node_.size())) {  // within a reservation, take all of it
+      const std::size_t want = static_cast<std::size_t>(t) + 1;
+      node_.resize(want <= node_.capacity() ? node_.capacity() : want * 3 / 2 + 64, Node{});
+    }
     if (level >= static_cast<double>(first_.size())) {
       node_[t].level = kOverflow;
       overflow_.push(t, level, stamp);

@@ -95,7 +95,9 @@ class Generator {
       return false;
     }
     for (Index t : inserter_.deleted_triangles()) {
-      front_erase(t);
+      // Method 2's front holds exactly the kActive triangles: the dense status byte spares the
+      // queue's per-slot record (a cache miss at 1e6 triangles) for the others.
+      if (options_.method != MeshMethod::kVoronoiSegment || status_[t] == Status::kActive) front_erase(t);
       status_[t] = Status::kUnset;
     }
     inserter_.retriangulate_cavity(v);
@@ -124,8 +126,28 @@ class Generator {
     return kRunawayFactor * expected_triangles + slack;
   }
   void set_runaway_estimate(double expected_triangles) {
+    reserve_for(expected_triangles);
     next_runaway_check_ = static_cast<std::int64_t>(std::min(runaway_limit(expected_triangles), 9e18));
   }
+  // Reserves the arrays that grow with every insertion for the estimated final size, so that they
+  // are not copied and cleared again at every doubling (docs/benchmarks.md). Only a reservation:
+  // an estimate that is off changes nothing but memory (capped at 2^24 triangles).
+  void reserve_for(double expected_triangles) {
+    if (!(expected_triangles > 0)) return;
+    const auto grow_by = static_cast<std::size_t>(std::min(1.1 * expected_triangles, 16777216.0));
+    const std::size_t slots = static_cast<std::size_t>(tri_.num_triangles()) + grow_by;
+    const std::size_t points = tri_.points.size() + grow_by / 2;
+    tri_.points.reserve(points);
+    if (!tri_.vert2tri.empty()) tri_.vert2tri.reserve(points);
+    mesh_.vert_on_boundary.reserve(points);
+    tri_.tri2vert.reserve(3 * slots);
+    tri_.tri2tri.reserve(3 * slots);
+    if (tri_.has_flags()) tri_.tri2flags.reserve(slots);
+    status_.reserve(slots);
+    sizes_.reserve(slots);
+    if (buckets_on_) buckets_.reserve_slots(slots);
+  }
+
   void check_runaway() {
     ++stats_.guard_recounts;
     double expected = 0.0;
