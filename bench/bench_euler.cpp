@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "adapt/solution_transfer.hpp"
 #include "euler2d/euler_solver.hpp"
 #include "euler2d/renumbering.hpp"
 #include "test_meshes.hpp"
@@ -78,14 +79,15 @@ void apply_overrides(EulerOptions& o) {
     else if (key == "newton_max_iterations") o.newton_max_iterations = static_cast<int>(v);
     else if (key == "newton_tolerance") o.newton_tolerance = v;
     else if (key == "max_relative_update") o.max_relative_update = v;
+    else if (key == "newton_cfl_max") o.newton_cfl_max = v;
+    else if (key == "max_iterations") o.max_iterations = static_cast<int>(v);
+    else if (key == "freeze_limiter_stall") o.freeze_limiter_stall = static_cast<int>(v);
     else std::fprintf(stderr, "REBAY_BENCH_OPTIONS: unknown key '%s'\n", key.c_str());
     std::fprintf(stderr, "option %s = %g\n", key.c_str(), v);
   }
 }
 
-void run(const char* label, const Mesh2& input, bool vortex, int threads, bool rcm) {
-  const Mesh2 mesh = rcm ? renumber_vertices(input, reverse_cuthill_mckee(input)) : input;
-  std::printf("(%s: vertex bandwidth %d%s)\n", label, vertex_bandwidth(mesh), rcm ? " after RCM" : "");
+EulerOptions bench_options(int threads, bool vortex) {
   EulerOptions o;
   o.mach = 0.8;
   o.alpha_deg = 1.25;
@@ -96,24 +98,116 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
   o.linear_max_iterations = 10;  // [solver] linear_iterations = 10, linear_tolerance = 0.1
   o.linear_tolerance = 0.1;
   apply_overrides(o);
-  EulerSolver solver(o, {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}});
+  return o;
+}
+
+const BoundaryConditions kBcs = {{"airfoil", BcKind::slip_wall}, {"farfield", BcKind::far_field}};
+
+// Grid sequencing (argument "sequenced"): the coarse mesh is generated, solved to
+// REBAY_BENCH_COARSE_ORDERS (default 4) orders from free stream, and its primitive state
+// interpolated (adapt/solution_transfer.hpp) onto the fine mesh; all of it is timed with the fine
+// solve. The fine solve then stops at the same absolute density residual as the cold start does:
+// 1e-6 of the fine mesh's free-stream residual (EulerOptions::absolute_tolerance), and the "drop"
+// column is log10(free-stream residual / final residual) on the fine mesh.
+struct WarmStart {
+  std::vector<State> primitive;
+  double wall = 0.0, cpu = 0.0;
+  int iterations = 0;
+  Index points = 0;
+};
+
+WarmStart coarse_warm_start(const Mesh2& fine, int threads, bool vortex) {
+  const double t0 = now(), c0 = cpu();
+  WarmStart ws;
+  const Mesh2 coarse = testing::naca0012_rebay_mesh(0.0025, 0.08);
+  EulerOptions o = bench_options(threads, vortex);
+  const char* orders = std::getenv("REBAY_BENCH_COARSE_ORDERS");
+  o.tolerance_orders = orders != nullptr ? std::atof(orders) : 4.0;
+  EulerSolver solver(o, kBcs);
+  solver.setup(coarse);
+  solver.initialise_free_stream();
+  ws.iterations = solver.solve().iterations;
+  const std::vector<State>& w = solver.primitive();
+  std::vector<double> from(4 * w.size());
+  for (std::size_t i = 0; i < w.size(); ++i)
+    for (int c = 0; c < 4; ++c) from[4 * i + static_cast<std::size_t>(c)] = w[i][c];
+  const std::vector<double> to = transfer_nodal(coarse, from, 4, fine);
+  ws.primitive.resize(static_cast<std::size_t>(fine.num_points()));
+  for (std::size_t i = 0; i < ws.primitive.size(); ++i) ws.primitive[i] = State(to[4 * i], to[4 * i + 1], to[4 * i + 2], to[4 * i + 3]);
+  ws.points = coarse.num_points();
+  ws.wall = now() - t0;
+  ws.cpu = cpu() - c0;
+  return ws;
+}
+
+// First-order start (argument "order1"): the same mesh solved at first order to
+// REBAY_BENCH_ORDER1_ORDERS (default 2) orders, timed with the second-order solve, which stops as
+// with "sequenced".
+WarmStart first_order_warm_start(const Mesh2& mesh, int threads, bool vortex) {
+  const double t0 = now(), c0 = cpu();
+  WarmStart ws;
+  EulerOptions o = bench_options(threads, vortex);
+  o.order = 1;
+  const char* orders = std::getenv("REBAY_BENCH_ORDER1_ORDERS");
+  o.tolerance_orders = orders != nullptr ? std::atof(orders) : 2.0;
+  EulerSolver solver(o, kBcs);
+  solver.setup(mesh);
+  solver.initialise_free_stream();
+  ws.iterations = solver.solve().iterations;
+  ws.primitive = solver.primitive();
+  ws.points = mesh.num_points();
+  ws.wall = now() - t0;
+  ws.cpu = cpu() - c0;
+  return ws;
+}
+
+void run(const char* label, const Mesh2& input, bool vortex, int threads, bool rcm, bool sequenced, bool order1) {
+  const Mesh2 mesh = rcm ? renumber_vertices(input, reverse_cuthill_mckee(input)) : input;
+  std::printf("(%s: vertex bandwidth %d%s)\n", label, vertex_bandwidth(mesh), rcm ? " after RCM" : "");
+  EulerOptions o = bench_options(threads, vortex);
+  double free_stream_residual = 0.0;
+  if (sequenced || order1) {
+    EulerSolver probe(o, kBcs);
+    probe.setup(mesh);
+    probe.initialise_free_stream();
+    double sum = 0.0;
+    for (const State& r : probe.residual()) sum += r[0] * r[0];
+    free_stream_residual = std::sqrt(sum / mesh.num_points());
+    o.absolute_tolerance = std::pow(10.0, -o.tolerance_orders) * free_stream_residual;
+    o.tolerance_orders = 99.0;
+  }
+  EulerSolver solver(o, kBcs);
   const double t_setup = now();
   solver.setup(mesh);
   solver.initialise_free_stream();
   const double setup_s = now() - t_setup;
 
   const double t0 = now(), c0 = cpu();
+  WarmStart warm;
+  if (sequenced) {
+    warm = coarse_warm_start(mesh, threads, vortex);
+    solver.initialise(warm.primitive);
+    std::printf("(sequenced: coarse mesh %d points, %d iterations, %.2f s wall, %.2f s cpu incl. transfer; "
+                "fine free-stream density residual %.4g, stop at %.4g)\n",
+                warm.points, warm.iterations, warm.wall, warm.cpu, free_stream_residual, o.absolute_tolerance);
+  } else if (order1) {
+    warm = first_order_warm_start(mesh, threads, vortex);
+    solver.initialise(warm.primitive);
+    std::printf("(first-order start: %d iterations, %.2f s wall, %.2f s cpu; free-stream density residual %.4g, "
+                "stop at %.4g)\n", warm.iterations, warm.wall, warm.cpu, free_stream_residual, o.absolute_tolerance);
+  }
   // REBAY_BENCH_HISTORY=1: one line per iteration on stderr (CFL, density residual, linear
   // iterations, relaxed points, limiter frozen, CL).
   const bool history = std::getenv("REBAY_BENCH_HISTORY") != nullptr;
   const SolveReport r = solver.solve([&](const IterationRecord& h) {
     if (history)
-      std::fprintf(stderr, "%4d cfl %9.3g res %10.4g lin %3d relaxed %6d frozen %d cl %.5f t %.2f\n", h.iteration,
-                   h.cfl, h.residual[0], h.linear_iterations, static_cast<int>(h.relaxed_points),
+      std::fprintf(stderr, "%4d cfl %9.3g res %10.4g lin %3d %8.2g%s relaxed %6d frozen %d cl %.5f t %.2f\n", h.iteration,
+                   h.cfl, h.residual[0], h.linear_iterations, h.linear_residual, h.newton ? "N" : " ", static_cast<int>(h.relaxed_points),
                    h.limiter_frozen ? 1 : 0, h.cl, h.seconds);
     return true;
   });
   const double wall = now() - t0, cpu_s = cpu() - c0;
+  const double drop = sequenced || order1 ? std::log10(free_stream_residual / solver.history().back().residual[0]) : r.orders;
 
   // Edge-flux rate: second-order residual evaluations of the converged state.
   const int reps = 20;
@@ -128,7 +222,7 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
   const double x_shock = upper_shock(mesh, solver.fields(), cp_star);
   std::printf("%-6s %8d %8d %7d | %9.4f %9.4f | %6d %5.2f %8.2f %8.2f | %9.3g | %7.4f %8.5f %7.4f %6.3f | %s\n",
               label, mesh.num_points(), solver.dual().num_edges(), solver.options().threads == 0 ? 0 : threads,
-              wall / r.iterations, cpu_s / r.iterations, r.iterations, r.orders, wall, cpu_s, edges / residual_s,
+              wall / r.iterations, cpu_s / r.iterations, r.iterations, drop, wall, cpu_s, edges / residual_s,
               c.cl, c.cd, c.cm, x_shock, r.stop_reason.c_str());
   std::fflush(stdout);
   (void)setup_s;
@@ -140,7 +234,12 @@ int main(int argc, char** argv) {
   const int threads = argc > 1 ? std::atoi(argv[1]) : 0;
   const std::string sizes = argc > 2 ? argv[2] : "both";
   const std::string meshes = argc > 3 ? argv[3] : "rebay";
-  const bool rcm = argc > 4 ? std::string(argv[4]) == "rcm" : false;
+  bool rcm = false, sequenced = false, order1 = false;  // further arguments: "rcm", "sequenced", "order1"
+  for (int k = 4; k < argc; ++k) {
+    order1 = order1 || std::string(argv[k]) == "order1";
+    rcm = rcm || std::string(argv[k]) == "rcm";
+    sequenced = sequenced || std::string(argv[k]) == "sequenced";
+  }
   std::printf("NACA 0012, Mach 0.8, alpha 1.25 deg; implicit Roe, MUSCL + Venkatakrishnan-Wang, GMRES 10 its / 0.1; threads %d (0 = all)\n",
               threads);
   std::printf("%-6s %8s %8s %7s | %9s %9s | %6s %5s %8s %8s | %9s | %7s %8s %7s %6s |\n", "mesh", "points", "edges",
@@ -148,12 +247,12 @@ int main(int argc, char** argv) {
               "CM", "x_shk");
   const bool rebay = meshes != "ogrid", ogrid = meshes != "rebay";
   if (sizes != "large") {
-    if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.0025, 0.08), false, threads, rcm);
-    if (ogrid) run("ogrid", testing::naca0012_ogrid(256, 80, 40.0), true, threads, rcm);
+    if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.0025, 0.08), false, threads, rcm, sequenced, order1);
+    if (ogrid) run("ogrid", testing::naca0012_ogrid(256, 80, 40.0), true, threads, rcm, sequenced, order1);
   }
   if (sizes != "small") {
-    if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.001, 0.035), false, threads, rcm);
-    if (ogrid) run("ogrid", testing::naca0012_ogrid(512, 196, 40.0), true, threads, rcm);
+    if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.001, 0.035), false, threads, rcm, sequenced, order1);
+    if (ogrid) run("ogrid", testing::naca0012_ogrid(512, 196, 40.0), true, threads, rcm, sequenced, order1);
   }
   return 0;
 }

@@ -83,6 +83,12 @@ bool BlockIlu0::factorize_blocks(const BlockPattern& p, const std::vector<Block>
   else for (Index d = 0; d < 2; ++d) domain(d);
   std::vector<Index> where(static_cast<std::size_t>(n), kNone);
   factor_rows(b_end_, n, where);
+  lu_f_.resize(lu_.size());
+  auto to_float = [&](Index begin, Index end) {
+    for (Index q = begin; q < end; ++q) lu_f_[q] = lu_[q].cast<float>();
+  };
+  if (ex_ != nullptr) ex_->for_chunks(static_cast<Index>(lu_.size()), to_float);
+  else to_float(0, static_cast<Index>(lu_.size()));
   ok_ = std::find(bad_.begin(), bad_.end(), char{1}) == bad_.end();
   return ok_;
 }
@@ -92,7 +98,8 @@ void BlockIlu0::forward_rows(Index begin, Index end, const double* b) const {
   const BlockPattern& p = perm_;
   for (Index i = begin; i < end; ++i) {
     State y = Eigen::Map<const State>(b + 4 * static_cast<std::ptrdiff_t>(new2old_[i]));
-    for (Index q = p.row_ptr[i]; q < p.diag[i]; ++q) y.noalias() -= lu_[q] * z_.segment<4>(4 * p.col[q]);
+    for (Index q = p.row_ptr[i]; q < p.diag[i]; ++q)
+      y.noalias() -= lu_f_[q].cast<double>() * z_.segment<4>(4 * p.col[q]);
     z_.segment<4>(4 * i) = y;
   }
 }
@@ -102,7 +109,8 @@ void BlockIlu0::backward_rows(Index begin, Index end, double* x) const {
   const BlockPattern& p = perm_;
   for (Index i = end - 1; i >= begin; --i) {
     State y = z_.segment<4>(4 * i);
-    for (Index q = p.diag[i] + 1; q < p.row_ptr[i + 1]; ++q) y.noalias() -= lu_[q] * z_.segment<4>(4 * p.col[q]);
+    for (Index q = p.diag[i] + 1; q < p.row_ptr[i + 1]; ++q)
+      y.noalias() -= lu_f_[q].cast<double>() * z_.segment<4>(4 * p.col[q]);
     const State v = diag_inv_[i] * y;
     z_.segment<4>(4 * i) = v;
     Eigen::Map<State>(x + 4 * static_cast<std::ptrdiff_t>(new2old_[i])) = v;

@@ -9,7 +9,8 @@
 // (bench_euler at 2e4 points: 102 outer iterations against 65 in RCM order). The two domains are
 // factored and swept as two tasks on the Executor, then the separator rows; every row is computed
 // by the same operations in the same order whatever the thread count, so the bits do not depend on
-// it. Without set_ordering(): the natural order, serial.
+// it. Without set_ordering(): the natural order, serial. Factored in double, swept with float
+// copies of the off-diagonal factors.
 //
 // The class is usable as the Preconditioner of Eigen's iterative solvers (Eigen::BiCGSTAB): the
 // owner calls factorize_blocks() before solver.compute(); compute()/analyzePattern()/factorize()
@@ -65,6 +66,10 @@ class BlockIlu0 {
   std::vector<Index> new2old_;
   Index a_end_ = 0, b_end_ = 0;
   std::vector<Block> lu_;        // L (strictly lower, unit diagonal implied) and U off-diagonal
+  // The factors as the sweeps read them, in single precision: the sweeps are bound by memory
+  // bandwidth (every block read once per apply), and float halves it; the preconditioner stays a
+  // fixed linear operator, its rounding far below the incompleteness of ILU(0).
+  std::vector<Eigen::Matrix4f> lu_f_;
   std::vector<Block> diag_inv_;  // inverse of U's diagonal blocks
   std::vector<char> bad_;        // per row: singular pivot
   mutable Eigen::VectorXd z_;    // the sweeps' vector in elimination order

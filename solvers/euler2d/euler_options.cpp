@@ -135,6 +135,8 @@ void validate(const EulerOptions& o) {
               "euler option end_time = " << o.end_time << ": the unsteady scheme ssp_rk3 needs end_time > 0");
   REBAY_CHECK(finite(o.max_relative_update) && o.max_relative_update > 0.0,
               "euler option max_relative_update = " << o.max_relative_update << " must be > 0");
+  REBAY_CHECK(std::isfinite(o.newton_cfl_max) && o.newton_cfl_max >= 0.0,
+              "euler option newton_cfl_max = " << o.newton_cfl_max << " must be >= 0 (0: cfl_max)");
   REBAY_CHECK(o.newton_max_iterations >= 1,
               "euler option newton_max_iterations = " << o.newton_max_iterations << " must be >= 1");
   REBAY_CHECK(std::isfinite(o.newton_tolerance) && o.newton_tolerance > 0.0 && o.newton_tolerance < 1.0,

@@ -106,6 +106,9 @@ struct EulerOptions {
   bool newton_krylov = true;
   int newton_max_iterations = 20;
   double newton_tolerance = 1e-2;
+  // CFL ceiling of the Newton-Krylov phase (each vertex ramps on by cfl_ramp per step past cfl_max;
+  // back to cfl_max when a Newton solve fails). 0: cfl_max.
+  double newton_cfl_max = 1e5;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 2;
 

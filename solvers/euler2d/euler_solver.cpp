@@ -252,8 +252,10 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
       lin = implicit_.solve_newton(a, rhs, du_, options_);
       // GMRES can stagnate (exact Jacobian, first-order preconditioner) and return a step near 0,
       // which would repeat forever: then this step uses the first-order Jacobian.
-      if (lin.finite && lin.relative_residual < 0.5) break;
-      newton = false;  // fall back to the first-order Jacobian at the same CFL
+      if (lin.finite && lin.relative_residual < 0.9) break;
+      newton = false;  // fall back to the first-order Jacobian, at most at cfl_max
+      for (double& c : vertex_cfl_) c = std::min(c, options_.cfl_max);
+      cfl_ = std::min(cfl_, options_.cfl_max);
       continue;
     }
     lin = implicit_.solve(rhs, du_, options_);
@@ -265,6 +267,8 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
   }
   rec.cfl = cfl_;
   rec.linear_iterations = lin.iterations;
+  rec.linear_residual = lin.relative_residual;
+  rec.newton = newton;
 
   const double limit = options_.max_relative_update;
   u_new_.resize(nv);
@@ -298,13 +302,22 @@ void EulerSolver::implicit_step(IterationRecord& rec) {
 
   if (local) {
     // Per vertex: halve where strongly relaxed (alpha < 0.1), hold where mildly relaxed (a moving
-    // shock is always relaxed; halving there too would pin it at a small CFL), ramp elsewhere. The
-    // reported CFL is the median.
+    // shock is always relaxed; halving there too would pin it at a small CFL), ramp elsewhere, up
+    // to newton_cfl_max after a Newton step. The reported CFL is the median.
+    // In the Newton phase the linear solve steers the ramp (as SU2's CFL adaptation does): on
+    // while GMRES reaches 0.25, held up to 0.5, halved (not below cfl_max) beyond.
+    const double cap = newton && options_.newton_cfl_max > 0.0 ? std::max(options_.cfl_max, options_.newton_cfl_max)
+                                                               : options_.cfl_max;
+    double ramp = options_.cfl_ramp;
+    if (newton && lin.relative_residual > 0.5) ramp = 0.5;
+    else if (newton && lin.relative_residual > 0.25) ramp = 1.0;
     for (Index v = 0; v < nv; ++v) {
-      if (alpha[v] < 0.1)
+      if (alpha[v] < 0.1) {
         vertex_cfl_[v] = std::max(cfl_min, 0.5 * vertex_cfl_[v]);
-      else if (alpha[v] >= 1.0)
-        vertex_cfl_[v] = std::min(options_.cfl_max, vertex_cfl_[v] * options_.cfl_ramp);
+      } else if (alpha[v] >= 1.0) {
+        const double c = vertex_cfl_[v];
+        vertex_cfl_[v] = ramp >= 1.0 ? std::min(cap, c * ramp) : std::max(c * ramp, std::min(c, options_.cfl_max));
+      }
     }
     std::vector<double> sorted = vertex_cfl_;
     std::nth_element(sorted.begin(), sorted.begin() + nv / 2, sorted.end());

@@ -46,6 +46,8 @@ struct IterationRecord {
                                      // equation: rho, rho u, rho v, rho E; of the state before the step
   double cl = 0.0, cd = 0.0, cm = 0.0;  // of the state before the step
   int linear_iterations = 0;
+  double linear_residual = 0.0;  // relative (preconditioned) residual of the linear solve
+  bool newton = false;           // the step used the Newton-Krylov operator
   Index relaxed_points = 0;      // implicit: vertices whose update was under-relaxed
   Index first_order_edges = 0;   // edges whose MUSCL states were unphysical (first order there)
   bool limiter_frozen = false;

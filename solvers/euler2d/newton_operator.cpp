@@ -1,5 +1,6 @@
 #include "euler2d/newton_operator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,8 +17,17 @@ NewtonOperator::NewtonOperator(SpatialOperator* op, const std::vector<State>* u,
 void NewtonOperator::multiply(const double* x, double* y) const {
   const auto nv = static_cast<Index>(u_->size());
   const auto n = static_cast<std::ptrdiff_t>(4 * nv);
+  // |x| as fixed chunks of vertices summed in chunk order (the same bits for any thread count).
+  constexpr Index kChunk = 2048;
+  const Index nc = (nv + kChunk - 1) / kChunk;
+  std::vector<double> partial(static_cast<std::size_t>(nc), 0.0);
+  ex_->for_tasks(nc, [&](Index c) {
+    const Eigen::Map<const Eigen::VectorXd> xs(x + 4 * static_cast<std::ptrdiff_t>(c) * kChunk,
+                                              4 * static_cast<std::ptrdiff_t>(std::min(kChunk, nv - c * kChunk)));
+    partial[c] = xs.squaredNorm();
+  });
   double sum = 0.0;
-  for (std::ptrdiff_t i = 0; i < n; ++i) sum += x[i] * x[i];
+  for (double p : partial) sum += p;
   const double x_norm = std::sqrt(sum);
   if (x_norm == 0.0) {
     for (std::ptrdiff_t i = 0; i < n; ++i) y[i] = 0.0;
@@ -26,14 +36,18 @@ void NewtonOperator::multiply(const double* x, double* y) const {
   const std::vector<State>& u = *u_;
   double eps = std::sqrt(std::numeric_limits<double>::epsilon()) * (1.0 + u_norm_) / x_norm;
   w_.resize(u.size());
+  std::vector<char> bad(static_cast<std::size_t>(nc), 0);
   for (int attempt = 0;; ++attempt) {
-    int bad = 0;
-    for (Index v = 0; v < nv; ++v) {
-      const State up = u[v] + eps * Eigen::Map<const State>(x + 4 * static_cast<std::ptrdiff_t>(v));
-      w_[v] = primitive_from_conservative(up, gamma_);
-      bad += is_physical(w_[v]) ? 0 : 1;
-    }
-    if (bad == 0 || attempt >= 10) break;
+    ex_->for_tasks(nc, [&](Index c) {
+      char b = 0;
+      for (Index v = c * kChunk; v < std::min(nv, (c + 1) * kChunk); ++v) {
+        const State up = u[v] + eps * Eigen::Map<const State>(x + 4 * static_cast<std::ptrdiff_t>(v));
+        w_[v] = primitive_from_conservative(up, gamma_);
+        b = static_cast<char>(b | (is_physical(w_[v]) ? 0 : 1));
+      }
+      bad[c] = b;
+    });
+    if (std::find(bad.begin(), bad.end(), char{1}) == bad.end() || attempt >= 10) break;
     eps *= 0.01;
   }
   op_->evaluate(w_, order_, r_, *ex_);

@@ -2,6 +2,7 @@
 // place; input errors name the marker, point or option; restart, unsteady and explicit paths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -9,7 +10,9 @@
 
 #include "core/error.hpp"
 #include "euler2d/euler_solver.hpp"
+#include "euler2d/block_ilu.hpp"
 #include "euler2d/reconstruction.hpp"
+#include "euler2d/renumbering.hpp"
 #include "test_meshes.hpp"
 
 namespace rebay::euler2d {
@@ -52,7 +55,7 @@ TEST(EulerThreads, TwoThreadsAreBitIdenticalToSerial) {
       o.time = scheme;
       o.cfl_start = scheme == TimeScheme::explicit_rk ? 0.8 : 5.0;
       o.threads = k == 0 ? 1 : 2;
-      o.max_iterations = 25;
+      o.max_iterations = scheme == TimeScheme::implicit_euler ? 60 : 25;
       EulerSolver solver(o, kWedgeBcs);
       solver.setup(mesh);
       solver.initialise_free_stream();
@@ -64,8 +67,17 @@ TEST(EulerThreads, TwoThreadsAreBitIdenticalToSerial) {
     EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(State)), 0)
         << to_string(scheme);
     ASSERT_EQ(history[0].size(), history[1].size());
-    for (std::size_t i = 0; i < history[0].size(); ++i)
+    int newton_steps = 0;
+    for (std::size_t i = 0; i < history[0].size(); ++i) {
       for (int q = 0; q < 4; ++q) EXPECT_EQ(history[0][i].residual[q], history[1][i].residual[q]);
+      newton_steps += history[0][i].newton ? 1 : 0;
+    }
+    // The implicit run covers both phases: first-order Jacobian (GMRES + two-domain block ILU) and
+    // Newton-Krylov steps.
+    if (scheme == TimeScheme::implicit_euler) {
+      EXPECT_GT(newton_steps, 0);
+      EXPECT_LT(newton_steps, static_cast<int>(history[0].size()));
+    }
   }
 }
 
@@ -264,6 +276,71 @@ TEST(EulerExplicit, MultistageRungeKuttaConvergesToTheImplicitSolution) {
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     diff = std::max(diff, std::fabs(rk.primitive()[i][3] - implicit.primitive()[i][3]));
   EXPECT_LT(diff, 2e-3);
+}
+
+// The block ILU's elimination order: a permutation whose two domains share no edge (so their rows
+// can be factored and swept concurrently), balanced, with a separator far smaller than either; and
+// the permuted ILU(0) on the edge pattern solves a block-diagonal matrix exactly (the permutation
+// in and out of the sweeps is consistent).
+TEST(EulerOrdering, TwoDomainsAreUncoupledAndBalanced) {
+  const Mesh2 mesh = testing::wedge_mesh(61, 61, 15.0, 0.5, 42);
+  const DualMesh d = build_dual_mesh(mesh);
+  const Index n = d.num_vertices;
+  std::vector<Index> offset(static_cast<std::size_t>(n) + 1, 0), adj;
+  for (Index v = 0; v < n; ++v) {
+    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) adj.push_back(d.other(d.vert2edge[k], v));
+    offset[v + 1] = static_cast<Index>(adj.size());
+  }
+  const DomainOrdering o = two_domain_ordering(offset, adj);
+  ASSERT_EQ(static_cast<Index>(o.new2old.size()), n);
+  std::vector<int> part(static_cast<std::size_t>(n), -1);
+  for (Index k = 0; k < n; ++k) {
+    ASSERT_EQ(part[o.new2old[k]], -1) << "not a permutation at " << k;
+    part[o.new2old[k]] = k < o.a_end ? 0 : k < o.b_end ? 1 : 2;
+  }
+  for (Index e = 0; e < d.num_edges(); ++e) {
+    const int pa = part[d.edge2vert[2 * e]], pb = part[d.edge2vert[2 * e + 1]];
+    EXPECT_FALSE((pa == 0 && pb == 1) || (pa == 1 && pb == 0)) << "edge " << e << " joins the two domains";
+  }
+  const Index na = o.a_end, nb = o.b_end - o.a_end, ns = n - o.b_end;
+  EXPECT_GT(ns, 0);
+  EXPECT_LT(10 * ns, std::min(na, nb));
+  EXPECT_LT(std::abs(na - nb), n / 10);
+
+  // Block-diagonal matrix (off-diagonal blocks zero): ILU(0) in any order is exact.
+  BlockPattern p;
+  p.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
+  p.diag.resize(static_cast<std::size_t>(n));
+  for (Index v = 0; v < n; ++v) {
+    std::vector<Index> row{v};
+    for (Index k = offset[v]; k < offset[v + 1]; ++k) row.push_back(adj[k]);
+    std::sort(row.begin(), row.end());
+    for (Index c : row) {
+      if (c == v) p.diag[v] = static_cast<Index>(p.col.size());
+      p.col.push_back(c);
+    }
+    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
+  }
+  std::vector<Block> blocks(p.col.size(), Block::Zero());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (Index v = 0; v < n; ++v) {
+    Block b;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) b(i, j) = u(rng) + (i == j ? 4.0 : 0.0);
+    blocks[p.diag[v]] = b;
+  }
+  Executor ex(2);
+  BlockIlu0 ilu;
+  ilu.set_ordering(p, o, &ex);
+  ASSERT_TRUE(ilu.factorize_blocks(p, blocks));
+  Eigen::VectorXd rhs(4 * n);
+  for (Eigen::Index i = 0; i < rhs.size(); ++i) rhs[i] = u(rng);
+  const Eigen::VectorXd x = ilu.solve(rhs);
+  double err = 0.0;
+  for (Index v = 0; v < n; ++v)
+    err = std::max(err, (blocks[p.diag[v]] * x.segment<4>(4 * v) - rhs.segment<4>(4 * v)).cwiseAbs().maxCoeff());
+  EXPECT_LT(err, 1e-12);
 }
 
 }  // namespace
