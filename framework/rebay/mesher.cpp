@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
 #include "rebay/bucket_queue.hpp"
@@ -18,6 +22,25 @@ namespace rebay {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Asks for transparent huge pages on the untouched part of a large reserved array (Linux; elsewhere
+// nothing). The insertion reads the mesh arrays at random once they outgrow the cache, and above
+// ~1e6 triangles the 4 KiB pages' TLB misses became a cost that 1e5 does not pay: bench_mesher at
+// 1e6 measured 10% less CPU with huge pages, 1e5 unchanged (docs/benchmarks.md). Only arrays of
+// 4 MiB or more (not reached at 1e5 triangles), so small meshes never pay for a 2 MiB page fault.
+template <class Vector>
+void advise_huge_pages(const Vector& v) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const std::size_t bytes = v.capacity() * sizeof(typename Vector::value_type);
+  if (bytes < (std::size_t{4} << 20)) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = (begin + bytes) & ~(kHuge - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#else
+  (void)v;
+#endif
+}
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -146,6 +169,10 @@ class Generator {
     status_.reserve(slots);
     sizes_.reserve(slots);
     if (buckets_on_) buckets_.reserve_slots(slots);
+    advise_huge_pages(tri_.points);
+    advise_huge_pages(tri_.tri2vert);
+    advise_huge_pages(tri_.tri2tri);
+    advise_huge_pages(sizes_);
   }
 
   void check_runaway() {
