@@ -11,6 +11,8 @@
 #include "core/error.hpp"
 #include "euler2d/euler_solver.hpp"
 #include "euler2d/block_ilu.hpp"
+#include "euler2d/block_operator.hpp"
+#include "euler2d/gmres.hpp"
 #include "euler2d/reconstruction.hpp"
 #include "euler2d/renumbering.hpp"
 #include "test_meshes.hpp"
@@ -341,6 +343,68 @@ TEST(EulerOrdering, TwoDomainsAreUncoupledAndBalanced) {
   for (Index v = 0; v < n; ++v)
     err = std::max(err, (blocks[p.diag[v]] * x.segment<4>(4 * v) - rhs.segment<4>(4 * v)).cwiseAbs().maxCoeff());
   EXPECT_LT(err, 1e-12);
+}
+
+// GMRES + the two-domain block ILU(0) on a nonsymmetric, block diagonally dominant system on the
+// edge pattern of a mesh: the true residual |b - A x| / |b| falls below the tolerance (the
+// preconditioned one is what GMRES steers by; the two agree to a factor here), and 1 and 2 threads
+// give the same bits.
+TEST(EulerLinear, GmresWithTheBlockIluSolvesANonsymmetricBlockSystem) {
+  const Mesh2 mesh = testing::wedge_mesh(43, 43, 15.0, 0.5, 7);
+  const DualMesh d = build_dual_mesh(mesh);
+  const Index n = d.num_vertices;
+  std::vector<Index> offset(static_cast<std::size_t>(n) + 1, 0), adj;
+  BlockPattern p;
+  p.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
+  p.diag.resize(static_cast<std::size_t>(n));
+  for (Index v = 0; v < n; ++v) {
+    std::vector<Index> row{v};
+    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) {
+      adj.push_back(d.other(d.vert2edge[k], v));
+      row.push_back(adj.back());
+    }
+    offset[v + 1] = static_cast<Index>(adj.size());
+    std::sort(row.begin(), row.end());
+    for (Index c : row) {
+      if (c == v) p.diag[v] = static_cast<Index>(p.col.size());
+      p.col.push_back(c);
+    }
+    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
+  }
+  const DomainOrdering ordering = two_domain_ordering(offset, adj);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Block> blocks(p.col.size());
+  for (Index v = 0; v < n; ++v)
+    for (Index q = p.row_ptr[v]; q < p.row_ptr[v + 1]; ++q) {
+      Block b;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) b(i, j) = u(rng);
+      // A neighbour block is -0.8 I plus random noise (nonsymmetric); the diagonal, 10 I plus
+      // noise, dominates by a margin.
+      blocks[q] = q == p.diag[v] ? Block(b + 10.0 * Block::Identity()) : Block(0.3 * b - 0.8 * Block::Identity());
+    }
+  Eigen::VectorXd rhs(4 * n);
+  for (Eigen::Index i = 0; i < rhs.size(); ++i) rhs[i] = u(rng);
+  Eigen::VectorXd x[2];
+  for (int t = 0; t < 2; ++t) {
+    Executor ex(t + 1);
+    BlockIlu0 ilu;
+    ilu.set_ordering(p, ordering, &ex);
+    ASSERT_TRUE(ilu.factorize_blocks(p, blocks));
+    const BlockOperator a(&p, &blocks, &ex);
+    Gmres gmres;
+    const GmresReport r = gmres.solve([&](const double* in, double* out) { a.multiply(in, out); }, ilu, rhs, x[t],
+                                      60, 30, 1e-8, ex);
+    EXPECT_TRUE(r.finite);
+    EXPECT_LT(r.relative_residual, 1e-8);
+    EXPECT_LE(r.iterations, 60);
+    Eigen::VectorXd ax(rhs.size());
+    a.multiply(x[t].data(), ax.data());
+    EXPECT_LT((rhs - ax).norm() / rhs.norm(), 1e-6);
+  }
+  ASSERT_EQ(x[0].size(), x[1].size());
+  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), sizeof(double) * static_cast<std::size_t>(x[0].size())), 0);
 }
 
 }  // namespace
