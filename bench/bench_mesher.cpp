@@ -327,18 +327,21 @@ int main(int argc, char** argv) {
       std::printf("# %-5s calibration N(h) = %.4f / h^2 + %.3f / h\n", t.name.c_str(), t.a, t.b);
     }
     std::fflush(stdout);
-    // The repeats are interleaved (round k runs every tool once), so that a change of the machine's
-    // load during the run hits every tool alike.
+    // The repeats are interleaved: round k runs every size with every tool once, so that a change of
+    // the machine's load during the run hits every tool and every size alike (t(1e6)/t(1e5) is a
+    // ratio of minima taken over the same rounds).
     std::vector<Row> rows;
-    for (double target : targets) {
-      const std::size_t first = rows.size();
-      const double inf = std::numeric_limits<double>::infinity();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (double target : targets)
       for (const Tool& t : tools) {
         Row row{t.name, target, h_for(t, target), {}};
         row.best.seconds = row.best.cpu = row.best.process_seconds = row.best.process_cpu = inf;
         rows.push_back(row);
       }
-      for (int k = 0; k < repeat; ++k) {
+    for (int k = 0; k < repeat; ++k) {
+      for (std::size_t s = 0; s < targets.size(); ++s) {
+        const double target = targets[s];
+        const std::size_t first = s * tools.size();
         for (std::size_t i = 0; i < tools.size(); ++i) {
           Row& row = rows[first + i];
           const Run r = tools[i].run(row.h, k == 0);
