@@ -43,7 +43,7 @@ enum class Limiter { none, venkatakrishnan, venkatakrishnan_wang };
 enum class Preconditioner { block_ilu0, ilut };
 
 // Krylov solver of the implicit scheme (block_ilu0 preconditioner; ilut always uses BiCGSTAB):
-// restarted GMRES (gmres.hpp; default) or Eigen's BiCGSTAB.
+// Eigen's restarted GMRES (default) or Eigen's BiCGSTAB.
 enum class LinearSolver { gmres, bicgstab };
 
 enum class BcKind { slip_wall, symmetry, far_field, supersonic_inflow, supersonic_outflow };
@@ -89,7 +89,7 @@ struct EulerOptions {
   double end_time = 0.0;         // ssp_rk3: physical end time (non-dimensional, c_inf = 1)
   double max_relative_update = 0.2;  // implicit: per-vertex under-relaxation of rho and p changes
 
-  // Linear solver (implicit): GMRES (gmres.hpp; or Eigen's BiCGSTAB) on the block matrix, preconditioned by
+  // Linear solver (implicit): Eigen's GMRES (or BiCGSTAB) on the block matrix, preconditioned by
   // block ILU(0); or BiCGSTAB with IncompleteLUT on a scalar copy.
   Preconditioner preconditioner = Preconditioner::block_ilu0;
   LinearSolver linear_solver = LinearSolver::gmres;

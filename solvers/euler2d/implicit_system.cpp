@@ -5,12 +5,12 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <unsupported/Eigen/IterativeSolvers>
 
 #include "core/error.hpp"
 #include "euler2d/block_ilu.hpp"
 #include "euler2d/block_operator.hpp"
 #include "euler2d/flux_jacobian.hpp"
-#include "euler2d/gmres.hpp"
 #include "euler2d/renumbering.hpp"
 
 namespace rebay::euler2d {
@@ -24,11 +24,10 @@ struct ImplicitSystem::Impl {
   BlockOperator op;                     // the block matrix as an Eigen operator
   SparseMatrix a;                       // scalar CSR copy, only for the ilut preconditioner
   bool scalar_pattern = false;
-  const Executor* ex = nullptr;         // of the last assemble()
   DomainOrdering ordering;              // the ILU's elimination order (block_ilu.hpp)
   bool ordered = false;                 // the preconditioners have it
-  BlockIlu0 ilu;                        // for GMRES
-  Gmres gmres;
+  Eigen::GMRES<BlockOperator, BlockIlu0> gmres_ilu0;
+  Eigen::GMRES<NewtonOperator, BlockIlu0> gmres_newton;
   Eigen::BiCGSTAB<BlockOperator, BlockIlu0> bicgstab_ilu0;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut;
   Eigen::VectorXd x, b;
@@ -139,9 +138,9 @@ void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, cons
     }
   });
   m.op = BlockOperator(&m.pattern, &m.blocks, &ex);
-  m.ex = &ex;
   if (!m.ordered) {
-    m.ilu.set_ordering(m.pattern, m.ordering, &ex);
+    m.gmres_ilu0.preconditioner().set_ordering(m.pattern, m.ordering, &ex);
+    m.gmres_newton.preconditioner().set_ordering(m.pattern, m.ordering, &ex);
     m.bicgstab_ilu0.preconditioner().set_ordering(m.pattern, m.ordering, &ex);
     m.ordered = true;
   }
@@ -181,16 +180,9 @@ LinearSolveReport ImplicitSystem::solve(const std::vector<State>& rhs, std::vect
   };
   if (o.preconditioner == Preconditioner::block_ilu0) {
     if (o.linear_solver == LinearSolver::gmres) {
-      if (!m.ilu.factorize_blocks(m.pattern, m.blocks)) {
-        report.finite = false;
-        return report;
-      }
-      const BlockOperator& a = m.op;
-      const GmresReport g = m.gmres.solve([&](const double* x, double* y) { a.multiply(x, y); }, m.ilu, m.b, m.x,
-                                          o.linear_max_iterations, o.gmres_restart, o.linear_tolerance, *m.ex);
-      report.iterations = g.iterations;
-      report.relative_residual = g.relative_residual;
-      report.finite = g.finite;
+      m.gmres_ilu0.preconditioner().factorize_blocks(m.pattern, m.blocks);
+      m.gmres_ilu0.set_restart(std::min(o.gmres_restart, o.linear_max_iterations));
+      run(m.gmres_ilu0, m.op);
     } else {
       m.bicgstab_ilu0.preconditioner().factorize_blocks(m.pattern, m.blocks);
       run(m.bicgstab_ilu0, m.op);
@@ -217,15 +209,20 @@ LinearSolveReport ImplicitSystem::solve_newton(const NewtonOperator& a, const st
   const auto n = static_cast<Eigen::Index>(4 * rhs.size());
   for (Eigen::Index i = 0; i < n; ++i) m.b[i] = rhs[static_cast<std::size_t>(i / 4)][i % 4];
   LinearSolveReport report;
-  if (!m.ilu.factorize_blocks(m.pattern, m.blocks)) {
+  auto& solver = m.gmres_newton;
+  solver.preconditioner().factorize_blocks(m.pattern, m.blocks);
+  solver.set_restart(o.newton_max_iterations);
+  solver.setMaxIterations(o.newton_max_iterations);
+  solver.setTolerance(o.newton_tolerance);
+  solver.compute(a);
+  if (solver.info() != Eigen::Success) {
     report.finite = false;
     return report;
   }
-  const GmresReport g = m.gmres.solve([&](const double* x, double* y) { a.multiply(x, y); }, m.ilu, m.b, m.x,
-                                      o.newton_max_iterations, o.newton_max_iterations, o.newton_tolerance, *m.ex);
-  report.iterations = g.iterations;
-  report.relative_residual = g.relative_residual;
-  report.finite = g.finite;
+  m.x = solver.solve(m.b);
+  report.iterations = static_cast<int>(solver.iterations());
+  report.relative_residual = solver.error();
+  report.finite = m.x.allFinite();
   if (!report.finite) return report;
   du.resize(rhs.size());
   for (Eigen::Index i = 0; i < n; ++i) du[static_cast<std::size_t>(i / 4)][i % 4] = m.x[i];

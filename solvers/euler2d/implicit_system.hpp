@@ -1,7 +1,7 @@
 // The linear system of one backward-Euler pseudo-time step,
 //   (|C_i| / dt_i I + dR1/dU) dU = -R,
 // with R the (second-order) residual and R1 the first-order residual, whose Jacobian is assembled
-// in 4x4 blocks on the edge graph (block CSR) and solved by GMRES (gmres.hpp) or Eigen's BiCGSTAB acting on the
+// in 4x4 blocks on the edge graph (block CSR) and solved by Eigen's GMRES or BiCGSTAB acting on the
 // blocks directly (block_operator.hpp), preconditioned by block ILU(0) (or, on a scalar copy, by
 // Eigen's IncompleteLUT).
 // Off-diagonal blocks are written per edge (each block has one writer); a diagonal block is the

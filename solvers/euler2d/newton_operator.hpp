@@ -1,7 +1,7 @@
 // NewtonOperator: the exact (second-order) Jacobian of the pseudo-time system applied without
 // forming it, (D + dR/dU) v ~ D v + (R(u + eps v) - R(u)) / eps, with R the full residual of the
 // spatial operator at a frozen limiter (Jacobian-free Newton-Krylov; Knoll and Keyes, J. Comput.
-// Phys. 193, 2004). Wrapped as an Eigen matrix-free operator like BlockOperator; GMRES (gmres.hpp)
+// Phys. 193, 2004). Wrapped as an Eigen matrix-free operator like BlockOperator; Eigen's GMRES
 // solves with it, preconditioned by the block ILU(0) of the first-order Jacobian. It removes the
 // slow tail of the defect-correction iteration (first-order Jacobian, second-order residual).
 // eps = sqrt(machine epsilon) (1 + |u|) / |v| (the usual choice, ibid. section 2.2); the norms are

@@ -2,6 +2,8 @@
 // place; input errors name the marker, point or option; restart, unsteady and explicit paths.
 #include <gtest/gtest.h>
 
+#include <unsupported/Eigen/IterativeSolvers>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -12,7 +14,6 @@
 #include "euler2d/euler_solver.hpp"
 #include "euler2d/block_ilu.hpp"
 #include "euler2d/block_operator.hpp"
-#include "euler2d/gmres.hpp"
 #include "euler2d/reconstruction.hpp"
 #include "euler2d/renumbering.hpp"
 #include "test_meshes.hpp"
@@ -389,16 +390,19 @@ TEST(EulerLinear, GmresWithTheBlockIluSolvesANonsymmetricBlockSystem) {
   Eigen::VectorXd x[2];
   for (int t = 0; t < 2; ++t) {
     Executor ex(t + 1);
-    BlockIlu0 ilu;
-    ilu.set_ordering(p, ordering, &ex);
-    ASSERT_TRUE(ilu.factorize_blocks(p, blocks));
     const BlockOperator a(&p, &blocks, &ex);
-    Gmres gmres;
-    const GmresReport r = gmres.solve([&](const double* in, double* out) { a.multiply(in, out); }, ilu, rhs, x[t],
-                                      60, 30, 1e-8, ex);
-    EXPECT_TRUE(r.finite);
-    EXPECT_LT(r.relative_residual, 1e-8);
-    EXPECT_LE(r.iterations, 60);
+    Eigen::GMRES<BlockOperator, BlockIlu0> gmres;
+    gmres.preconditioner().set_ordering(p, ordering, &ex);
+    ASSERT_TRUE(gmres.preconditioner().factorize_blocks(p, blocks));
+    gmres.set_restart(30);
+    gmres.setMaxIterations(60);
+    gmres.setTolerance(1e-8);
+    gmres.compute(a);
+    ASSERT_EQ(gmres.info(), Eigen::Success);
+    x[t] = gmres.solve(rhs);
+    EXPECT_TRUE(x[t].allFinite());
+    EXPECT_LT(gmres.error(), 1e-8);
+    EXPECT_LE(gmres.iterations(), 60);
     Eigen::VectorXd ax(rhs.size());
     a.multiply(x[t].data(), ax.data());
     EXPECT_LT((rhs - ax).norm() / rhs.norm(), 1e-6);
