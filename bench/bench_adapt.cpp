@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "adapt/estimator_fields.hpp"
 #include "adapt/local_adapt.hpp"
 #include "adapt/mesh_change.hpp"
@@ -28,13 +29,9 @@
 
 using namespace rebay;
 
-namespace {
+using rebay::bench::thread_cpu_seconds;
 
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+namespace {
 
 // The analytic target of cycle k: scale s, shock at x_s.
 double target(const Vec2& p, double s, double xs) {
@@ -97,12 +94,12 @@ int main(int argc, char** argv) {
     PlanarMesh adapted, regenerated;
     for (int r = 0; r < repeat; ++r) {
       PlanarMesh copy = planar;
-      const double c0 = cpu_seconds();
+      const double c0 = thread_cpu_seconds();
       adapt_mesh(copy, *next, options);
-      adapt_cpu = std::min(adapt_cpu, cpu_seconds() - c0);
-      const double c1 = cpu_seconds();
+      adapt_cpu = std::min(adapt_cpu, thread_cpu_seconds() - c0);
+      const double c1 = thread_cpu_seconds();
       PlanarMesh scratch = generate_mesh(config.domain, *next, mo);
-      regen_cpu = std::min(regen_cpu, cpu_seconds() - c1);
+      regen_cpu = std::min(regen_cpu, thread_cpu_seconds() - c1);
       if (r == repeat - 1) regenerated = std::move(scratch);
       if (r == repeat - 1) adapted = std::move(copy);
     }

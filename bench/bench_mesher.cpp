@@ -28,11 +28,7 @@
 //   build/bench/bench_mesher --repeat N         N repeats per measurement
 //   build/bench/bench_mesher --tools rebay,cgal a subset of the tools
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,10 +36,10 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "core/error.hpp"
 #include "io/gmsh_reader.hpp"
 #include "mesh/boundary_mesh.hpp"
@@ -67,31 +63,9 @@ namespace {
 namespace fs = std::filesystem;
 using rebay::Index;
 using rebay::Vec2;
-using Clock = std::chrono::steady_clock;
+using namespace rebay::bench;
 
 constexpr double kA = 2.0, kB = 1.0;  // semi-axes of the ellipse (cases/ellipse_uniform)
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// CPU seconds of this process (the meshers here are single-threaded), and of its waited-for children.
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-double children_cpu_seconds() {
-  rusage r{};
-  getrusage(RUSAGE_CHILDREN, &r);
-  auto sec = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return sec(r.ru_utime) + sec(r.ru_stime);
-}
-
-std::string loadavg() {
-  std::ifstream in("/proc/loadavg");
-  std::string a, b, c;
-  in >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
 
 rebay::Domain ellipse_domain() {
   rebay::Domain d;
@@ -129,7 +103,7 @@ Run run_rebay(double h, bool with_quality) {
 
 // ---- Gmsh ----------------------------------------------------------------------------------------
 
-fs::path g_tmp;  // the benchmark's temporary directory
+fs::path g_tmp;  // the benchmark's scratch directory
 
 // From the last "Done meshing <dim> (Wall Xs, CPU Ys)" in gmsh's log: X (which = "Wall") or Y
 // (which = "CPU"), or NaN.
@@ -167,13 +141,11 @@ Run run_gmsh(double h, bool with_quality) {
   Run r;
   r.process_cpu = children_cpu_seconds() - c0;
   r.process_seconds = seconds_since(t0);
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  REBAY_CHECK(status == 0 && fs::exists(msh), "gmsh failed (status " << status << "); its log:\n" << text.str());
+  const std::string text = read_text(log);
+  REBAY_CHECK(status == 0 && fs::exists(msh), "gmsh failed (status " << status << "); its log:\n" << text);
   // Gmsh's own meshing times (1D + 2D); the process figures if it printed none.
   auto reported = [&](const std::string& which, double fallback) {
-    const double t1 = gmsh_reported(text.str(), "1D", which), t2 = gmsh_reported(text.str(), "2D", which);
+    const double t1 = gmsh_reported(text, "1D", which), t2 = gmsh_reported(text, "2D", which);
     return std::isnan(t2) ? fallback : (std::isnan(t1) ? 0.0 : t1) + t2;
   };
   r.seconds = reported("Wall", r.process_seconds);
@@ -280,44 +252,31 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
-  int repeat = 3;
-  std::string tools_arg = "rebay,gmsh,cgal";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") {
-      quick = true;
-    } else if (arg == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "--tools" && i + 1 < argc) {
-      tools_arg = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: %s [--quick] [--repeat N] [--tools rebay,gmsh,cgal]\n", argv[0]);
-      return 2;
-    }
-  }
+  PeerBenchArgs args;
+  args.repeat = 3;
+  args.tools = "rebay,gmsh,cgal";
+  if (!parse_peer_bench_args(argc, argv, args)) return 2;
+  const int repeat = args.repeat;
   std::vector<Tool> tools;
-  auto wanted = [&](const std::string& name) { return ("," + tools_arg + ",").find("," + name + ",") != std::string::npos; };
-  if (wanted("rebay")) tools.push_back({"rebay", run_rebay});
-  if (wanted("gmsh")) {
-    if (std::system("gmsh --version > /dev/null 2>&1") == 0)
+  if (args.wants("rebay")) tools.push_back({"rebay", run_rebay});
+  if (args.wants("gmsh")) {
+    if (command_works("gmsh --version > /dev/null 2>&1"))
       tools.push_back({"gmsh", run_gmsh});
     else
       std::printf("# gmsh not found on PATH: skipped\n");
   }
 #ifdef REBAY_HAVE_CGAL
-  if (wanted("cgal")) tools.push_back({"cgal", run_cgal});
+  if (args.wants("cgal")) tools.push_back({"cgal", run_cgal});
 #else
-  if (wanted("cgal")) std::printf("# built without CGAL: skipped\n");
+  if (args.wants("cgal")) std::printf("# built without CGAL: skipped\n");
 #endif
   if (tools.empty()) return 2;
 
-  char tmpl[] = "/tmp/rebay-bench-mesher-XXXXXX";
-  REBAY_CHECK(mkdtemp(tmpl) != nullptr, "cannot create a temporary directory");
-  g_tmp = tmpl;
+  const ScratchDirectory scratch("rebay-bench-mesher");
+  g_tmp = scratch.path();
 
   std::vector<double> targets = {1e4, 1e5};
-  if (!quick) targets.push_back(1e6);
+  if (!args.quick) targets.push_back(1e6);
 
   try {
     std::printf("# ellipse_uniform (semi-axes %g, %g), best of %d; load average at start: %s\n", kA, kB, repeat,
@@ -378,9 +337,7 @@ int main(int argc, char** argv) {
     std::printf("# load average at end: %s\n", loadavg().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_mesher: %s\n", e.what());
-    fs::remove_all(g_tmp);
     return 1;
   }
-  fs::remove_all(g_tmp);
   return 0;
 }

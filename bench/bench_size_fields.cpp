@@ -8,7 +8,6 @@
 // One-thread rates use the thread's CPU time, so a busy machine does not count against them.
 // Last, the time to mesh a domain with a background-mesh field against the uniform field of the
 // same size (same cell count; target: at most 1.3 times).
-#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -20,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "delaunay/spatial_sort.hpp"
 #include "mesh/domain.hpp"
 #include "rebay/mesher.hpp"
@@ -30,19 +30,12 @@
 #include "size/formula_size_field.hpp"
 #include "size/gradation.hpp"
 
+using rebay::bench::seconds_since;
+using rebay::bench::thread_cpu_seconds;
+
 namespace {
 
 using rebay::Vec2;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // Evaluations per second of field.size() over xs (best of 3 passes). With one thread the time is
 // the thread's CPU time (the machine may be shared: this is the rate of one core); with several,

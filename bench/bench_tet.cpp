@@ -28,11 +28,7 @@
 //   build/bench/bench_tet --repeat N --tools rebay,tetgen
 // Not part of the test suite: run it by hand.
 
-#include <sys/resource.h>
-#include <time.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "core/error.hpp"
 #include "io/gmsh_reader.hpp"
 #include "size/size_field.hpp"
@@ -55,32 +52,7 @@ namespace {
 namespace fs = std::filesystem;
 using rebay::Index;
 using rebay::Vec3;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-double children_cpu_seconds() {
-  rusage r{};
-  getrusage(RUSAGE_CHILDREN, &r);
-  auto sec = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return sec(r.ru_utime) + sec(r.ru_stime);
-}
-std::string loadavg() {
-  std::ifstream in("/proc/loadavg");
-  std::string a, b, c;
-  in >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using namespace rebay::bench;
 
 struct Run {
   long tets = 0;
@@ -132,7 +104,7 @@ Run run_tetgen(double h, bool with_quality) {
   Run r;
   r.cpu = children_cpu_seconds() - c0;
   const double process_seconds = seconds_since(t0);
-  const std::string text = read_all(log);
+  const std::string text = read_text(log);
   REBAY_CHECK(status == 0, "tetgen failed (status " << status << "); its log:\n" << text);
   const double total = tetgen_reported(text, "Total running seconds:");
   const double output = tetgen_reported(text, "Output seconds:");
@@ -207,7 +179,7 @@ Run run_gmsh(double h, bool with_quality, const std::string& algo) {
   Run r;
   const double process_cpu = children_cpu_seconds() - c0;
   const double process_seconds = seconds_since(t0);
-  const std::string text = read_all(log);
+  const std::string text = read_text(log);
   REBAY_CHECK(status == 0 && fs::exists(msh), "gmsh failed (status " << status << "); its log:\n" << text);
   const double wall = gmsh_reported(text, "Wall"), cpu = gmsh_reported(text, "CPU");
   r.seconds = std::isnan(wall) ? process_seconds : wall;
@@ -264,42 +236,28 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
-  int repeat = 1;
-  std::string tools_arg = "rebay,tetgen,gmsh-del3d,gmsh-hxt";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") {
-      quick = true;
-    } else if (arg == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "--tools" && i + 1 < argc) {
-      tools_arg = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: %s [--quick] [--repeat N] [--tools rebay,tetgen,gmsh-del3d,gmsh-hxt]\n", argv[0]);
-      return 2;
-    }
-  }
-  auto wanted = [&](const std::string& name) { return ("," + tools_arg + ",").find("," + name + ",") != std::string::npos; };
+  PeerBenchArgs args;
+  args.tools = "rebay,tetgen,gmsh-del3d,gmsh-hxt";
+  if (!parse_peer_bench_args(argc, argv, args)) return 2;
+  const int repeat = args.repeat;
   std::vector<Tool> tools;
-  if (wanted("rebay")) tools.push_back({"rebay", run_rebay});
-  const bool have_tetgen = std::system("command -v tetgen > /dev/null 2>&1") == 0;
-  const bool have_gmsh = std::system("gmsh --version > /dev/null 2>&1") == 0;
-  if (wanted("tetgen")) {
+  if (args.wants("rebay")) tools.push_back({"rebay", run_rebay});
+  const bool have_tetgen = command_works("command -v tetgen > /dev/null 2>&1");
+  const bool have_gmsh = command_works("gmsh --version > /dev/null 2>&1");
+  if (args.wants("tetgen")) {
     if (have_tetgen) tools.push_back({"tetgen", run_tetgen});
     else std::printf("# tetgen not found on PATH: skipped\n");
   }
   for (const auto& [name, runner] : {std::pair<std::string, Runner>{"gmsh-del3d", run_gmsh_del3d}, {"gmsh-hxt", run_gmsh_hxt}}) {
-    if (!wanted(name)) continue;
+    if (!args.wants(name)) continue;
     if (have_gmsh) tools.push_back({name, runner});
     else std::printf("# gmsh not found on PATH: %s skipped\n", name.c_str());
   }
   if (tools.empty()) return 2;
-  char tmpl[] = "/tmp/rebay-bench-tet-XXXXXX";
-  REBAY_CHECK(mkdtemp(tmpl) != nullptr, "cannot create a temporary directory");
-  g_tmp = tmpl;
+  const ScratchDirectory scratch("rebay-bench-tet");
+  g_tmp = scratch.path();
   std::vector<double> targets = {5e4};
-  if (!quick) targets.push_back(1e6);
+  if (!args.quick) targets.push_back(1e6);
   try {
     std::printf("# unit cube, uniform h, best of %d; one thread each; load average at start: %s\n", repeat,
                 loadavg().c_str());
@@ -370,9 +328,7 @@ int main(int argc, char** argv) {
     std::printf("# load average at end: %s\n", loadavg().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_tet: %s\n", e.what());
-    fs::remove_all(g_tmp);
     return 1;
   }
-  fs::remove_all(g_tmp);
   return 0;
 }
