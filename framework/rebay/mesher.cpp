@@ -392,8 +392,13 @@ MesherStats interior_points(PlanarMesh& mesh, const SizeField& size, const Meshe
   MesherStats stats;
   const Index first_interior = mesh.tri.num_vertices();
   const auto t0 = Clock::now();
+  // A new mesh gets its vert2tri rebuilt after the renumbering, so the insertion does not keep it
+  // up to date (one more array written at random per new triangle).
+  const bool rebuild_vert2tri = renumber && !mesh.tri.vert2tri.empty();
+  if (rebuild_vert2tri) mesh.tri.vert2tri.clear();
   Generator(mesh, size, options, stats, initial).run();
   if (renumber) renumber_for_locality(mesh, first_interior);
+  if (rebuild_vert2tri) mesh.tri.build_vert2tri();
   stats.seconds_insert = seconds_since(t0);
   if (options.smoothing_passes > 0) {
     const auto t1 = Clock::now();
