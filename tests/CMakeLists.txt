@@ -16,6 +16,7 @@ foreach(folder ${test_folders})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE rebay_adaptors rebay_solvers rebay_framework
                         GTest::gtest GTest::gtest_main rebay_warnings)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_scratch.hpp
   target_compile_definitions(${target} PRIVATE
     REBAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REBAY_BINARY="$<TARGET_FILE:rebay>")

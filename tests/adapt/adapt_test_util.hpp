@@ -2,7 +2,6 @@
 // mesher on simple domains.
 #pragma once
 
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include "mesh/domain.hpp"
 #include "rebay/mesher.hpp"
 #include "size/size_field.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay::adapt_test {
 
@@ -29,10 +29,7 @@ inline std::string error_of(const std::function<void()>& f) {
 
 // A fresh directory with a case.toml holding `text`.
 inline std::filesystem::path write_case(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rebay_adapt_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = testing::scratch_directory("adapt_" + name);
   std::ofstream(dir / "case.toml") << text;
   return dir;
 }

@@ -2,12 +2,13 @@
 #pragma once
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include "test_scratch.hpp"
 
 namespace rebay::testing {
 
@@ -29,12 +30,6 @@ inline CommandResult run_rebay(const std::string& arguments) {
 }
 
 // A fresh empty directory under the system's temporary directory.
-inline std::filesystem::path fresh_directory(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rebay_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+inline std::filesystem::path fresh_directory(const std::string& name) { return scratch_directory(name); }
 
 }  // namespace rebay::testing

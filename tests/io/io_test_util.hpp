@@ -2,7 +2,6 @@
 #pragma once
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +19,7 @@
 #include "mesh/mesh2.hpp"
 #include "mesh/mesh3.hpp"
 #include "mesh/mesh_fields.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay::test {
 
@@ -107,7 +107,7 @@ inline Mesh3 cube_mesh(int n = 2) {
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("rebay_test_io_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(testing::scratch_path("io_" + name)) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -10,6 +10,7 @@
 #include "size/registry.hpp"
 #include "size/register_size_fields.hpp"
 #include "vtk/vtu_writer.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay {
 namespace {
@@ -17,8 +18,7 @@ namespace {
 double linear(const Vec2& x) { return 0.3 + 0.2 * x.x() - 0.1 * x.y(); }
 
 std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("rebay_test_bgmesh_" + std::to_string(::getpid()));
+  const auto dir = testing::scratch_path("bgmesh");
   std::filesystem::create_directories(dir);
   return dir;
 }

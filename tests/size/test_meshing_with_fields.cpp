@@ -9,6 +9,7 @@
 #include "mesh/domain.hpp"
 #include "openvdb/vdb_size_writer.hpp"
 #include "pipeline/mesh_case.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay {
 namespace {
@@ -37,8 +38,7 @@ double mean_edge(const Mesh2& m, double r0, double r1) {
 }
 
 TEST(MeshingWithFields, VdbGridWrittenFromTheGeometry) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("rebay_test_vdb_mesh_" + std::to_string(::getpid()));
+  const auto dir = testing::scratch_path("vdb_mesh");
   std::filesystem::create_directories(dir);
   const Domain domain = test_domain();
   const SizeFieldContext context = size_context(domain, dir);

@@ -12,6 +12,7 @@
 #include "size/distance.hpp"
 #include "size/registry.hpp"
 #include "size/register_size_fields.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay {
 namespace {
@@ -23,8 +24,7 @@ double analytic(const Vec2& x) { return 0.5 + 0.1 * std::sin(3 * x.x()) + 0.05 *
 Vec2 centre(int i, int j) { return kOrigin + kVoxel * Vec2(i, j); }
 
 std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("rebay_test_vdb_" + std::to_string(::getpid()));
+  const auto dir = testing::scratch_path("vdb");
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay {
 namespace {
@@ -47,7 +47,7 @@ TEST(Params, ErrorsNameFileLineColumnAndKey) {
 
 TEST(Params, ExistingFileResolvesAgainstTheCaseDirectory) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rebay_params_" + std::to_string(::getpid()));
+      testing::scratch_path("params");
   std::filesystem::create_directories(dir / "data");
   std::ofstream(dir / "data" / "here.txt") << "x\n";
   ParamTable t("size", {"case.toml", 2, 1});

@@ -12,6 +12,7 @@
 #include "plugin/plugin_loader.hpp"
 #include "size/registry.hpp"
 #include "size/register_size_fields.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay {
 namespace {
@@ -19,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path log_path() {
-  return fs::temp_directory_path() / ("rebay_plugin_test_" + std::to_string(::getpid()) + ".log");
+  static const fs::path path = testing::scratch_path("plugin", ".log");
+  return path;
 }
 
 // Runs a shell command with its output in log_path(); returns its status.
@@ -47,9 +49,7 @@ std::string plugin_error(const std::string& file, const ParamTable* where_overri
 }
 
 TEST(Plugin, ExampleBuiltOutOfTreeAgainstTheInstalledPackage) {
-  const fs::path work = fs::temp_directory_path() / ("rebay_plugin_" + std::to_string(::getpid()));
-  fs::remove_all(work);
-  fs::create_directories(work);
+  const fs::path work = testing::scratch_directory("plugin");
   const std::string cmake = std::string("\"") + REBAY_CMAKE_COMMAND + "\"";
   const fs::path prefix = work / "prefix", build = work / "build";
   ASSERT_EQ(run(cmake + " --install \"" REBAY_BUILD_DIR "\" --prefix \"" + prefix.string() +
@@ -130,7 +130,7 @@ TEST(Plugin, RefusalsNameTheKeyAndTheFile) {
             std::string::npos)
       << missing;
 
-  const fs::path text = fs::temp_directory_path() / ("rebay_not_a_library_" + std::to_string(::getpid()) + ".so");
+  const fs::path text = testing::scratch_path("not_a_library", ".so");
   {
     std::ofstream(text) << "this is not an ELF file\n";
   }

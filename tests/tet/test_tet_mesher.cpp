@@ -2,7 +2,6 @@
 // tetrahedralisation with recovery and classification, methods 1 and 2, sliver removal, and the three
 // shipped cases through `rebay mesh`. Every mesh is checked by validate() and surface conformity.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +15,7 @@
 #include "tet/tet_domain.hpp"
 #include "tet/tet_geometry.hpp"
 #include "tet/tet_star.hpp"
+#include "test_scratch.hpp"
 
 namespace rebay {
 namespace {
@@ -43,8 +43,7 @@ TEST(Surface, IcosphereIsClosedAndRoundTripsThroughOff) {
   EXPECT_NO_THROW(check_closed_surface(s, "icosphere"));
   EXPECT_GT(enclosed_volume6(s), 0);  // faces outwards
   EXPECT_NEAR(enclosed_volume6(s) / 6, 4.0 / 3.0 * M_PI * 0.125, 0.03);
-  const std::filesystem::path file = std::filesystem::temp_directory_path() /
-                                     ("rebay_test_sphere_" + std::to_string(::getpid()) + ".off");
+  const std::filesystem::path file = testing::scratch_path("sphere", ".off");
   write_off(file, s);
   const SurfaceMesh r = read_off(file, "ball");
   EXPECT_EQ(r.points, s.points);
@@ -61,8 +60,7 @@ TEST(Surface, BadSurfacesAreRefusedWithAPlace) {
   SurfaceMesh flipped_one = s;
   std::swap(flipped_one.tri2vert[0], flipped_one.tri2vert[1]);
   EXPECT_THROW(check_closed_surface(flipped_one, "flipped"), Error);
-  const std::filesystem::path file = std::filesystem::temp_directory_path() /
-                                     ("rebay_test_bad_" + std::to_string(::getpid()) + ".off");
+  const std::filesystem::path file = testing::scratch_path("bad", ".off");
   {
     std::ofstream out(file);
     out << "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 7\n";
@@ -292,11 +290,11 @@ TEST(TetMesher, ClosedSurfaceAsTheOuterBoundary) {
 
 // The shipped cases through the program, on a small setting where the case allows (--size).
 std::string run_case(const std::string& name, const std::string& extra) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("rebay_test_tet_" + name + "_" + std::to_string(::getpid()));
+  const std::filesystem::path out = testing::scratch_path("tet_" + name);
+  const std::filesystem::path log = testing::scratch_path("tet_" + name, ".log");
   std::filesystem::remove_all(out);
   const std::string cmd = std::string(REBAY_BINARY) + " mesh " + (kSource / "cases" / name).string() + " -o " +
-                          out.string() + " " + extra + " > " + (out.string() + ".log") + " 2>&1";
+                          out.string() + " " + extra + " > " + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd;
   EXPECT_TRUE(std::filesystem::exists(out / "mesh.vtu"));
