@@ -165,4 +165,15 @@ DualMesh build_dual_mesh(const Mesh2& mesh) {
   return d;
 }
 
+VertexAdjacency vertex_adjacency(const DualMesh& d) {
+  VertexAdjacency g;
+  g.offset.assign(static_cast<std::size_t>(d.num_vertices) + 1, 0);
+  g.adj.reserve(d.vert2edge.size());
+  for (Index v = 0; v < d.num_vertices; ++v) {
+    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) g.adj.push_back(d.other(d.vert2edge[k], v));
+    g.offset[v + 1] = static_cast<Index>(g.adj.size());
+  }
+  return g;
+}
+
 }  // namespace rebay::euler2d

@@ -47,6 +47,14 @@ struct DualMesh {
   }
 };
 
+// The vertex adjacency of a dual mesh in CSR: the edge neighbours of v are
+// adj[offset[v] .. offset[v+1]), in the order of v's incident edges (vert2edge).
+struct VertexAdjacency {
+  std::vector<Index> offset;  // num_vertices + 1
+  std::vector<Index> adj;
+};
+VertexAdjacency vertex_adjacency(const DualMesh& dual);
+
 // Builds the dual metrics and checks the mesh the solver relies on: triangles counter-clockwise and
 // non-degenerate (exact orient2d), each edge in at most two triangles, the boundary edges exactly the
 // edges with one triangle, with the domain on their left, and valid marker indices. Throws

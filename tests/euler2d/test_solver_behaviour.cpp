@@ -289,11 +289,9 @@ TEST(EulerOrdering, TwoDomainsAreUncoupledAndBalanced) {
   const Mesh2 mesh = testing::wedge_mesh(61, 61, 15.0, 0.5, 42);
   const DualMesh d = build_dual_mesh(mesh);
   const Index n = d.num_vertices;
-  std::vector<Index> offset(static_cast<std::size_t>(n) + 1, 0), adj;
-  for (Index v = 0; v < n; ++v) {
-    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) adj.push_back(d.other(d.vert2edge[k], v));
-    offset[v + 1] = static_cast<Index>(adj.size());
-  }
+  const VertexAdjacency g = vertex_adjacency(d);
+  const std::vector<Index>& offset = g.offset;
+  const std::vector<Index>& adj = g.adj;
   const DomainOrdering o = two_domain_ordering(offset, adj);
   ASSERT_EQ(static_cast<Index>(o.new2old.size()), n);
   std::vector<int> part(static_cast<std::size_t>(n), -1);
@@ -354,17 +352,15 @@ TEST(EulerLinear, GmresWithTheBlockIluSolvesANonsymmetricBlockSystem) {
   const Mesh2 mesh = testing::wedge_mesh(43, 43, 15.0, 0.5, 7);
   const DualMesh d = build_dual_mesh(mesh);
   const Index n = d.num_vertices;
-  std::vector<Index> offset(static_cast<std::size_t>(n) + 1, 0), adj;
+  const VertexAdjacency g = vertex_adjacency(d);
+  const std::vector<Index>& offset = g.offset;
+  const std::vector<Index>& adj = g.adj;
   BlockPattern p;
   p.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
   p.diag.resize(static_cast<std::size_t>(n));
   for (Index v = 0; v < n; ++v) {
     std::vector<Index> row{v};
-    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) {
-      adj.push_back(d.other(d.vert2edge[k], v));
-      row.push_back(adj.back());
-    }
-    offset[v + 1] = static_cast<Index>(adj.size());
+    for (Index k = offset[v]; k < offset[v + 1]; ++k) row.push_back(adj[k]);
     std::sort(row.begin(), row.end());
     for (Index c : row) {
       if (c == v) p.diag[v] = static_cast<Index>(p.col.size());
