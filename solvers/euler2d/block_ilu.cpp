@@ -39,6 +39,18 @@ void BlockIlu0::set_ordering(const BlockPattern& p, const DomainOrdering& orderi
     }
     perm_.row_ptr[k + 1] = static_cast<Index>(perm_.col.size());
   }
+  // The sweeps' layout: row k of L holds perm_ positions [row_ptr[k], diag[k]), row k of U the
+  // positions (diag[k], row_ptr[k+1]).
+  lower_ptr_.assign(static_cast<std::size_t>(n) + 1, 0);
+  upper_ptr_.assign(static_cast<std::size_t>(n) + 1, 0);
+  lower_col_.clear();
+  upper_col_.clear();
+  for (Index k = 0; k < n; ++k) {
+    for (Index q = perm_.row_ptr[k]; q < perm_.diag[k]; ++q) lower_col_.push_back(perm_.col[q]);
+    for (Index q = perm_.diag[k] + 1; q < perm_.row_ptr[k + 1]; ++q) upper_col_.push_back(perm_.col[q]);
+    lower_ptr_[k + 1] = static_cast<Index>(lower_col_.size());
+    upper_ptr_[k + 1] = static_cast<Index>(upper_col_.size());
+  }
 }
 
 void BlockIlu0::factor_rows(Index begin, Index end, std::vector<Index>& where) {
@@ -83,34 +95,37 @@ bool BlockIlu0::factorize_blocks(const BlockPattern& p, const std::vector<Block>
   else for (Index d = 0; d < 2; ++d) domain(d);
   std::vector<Index> where(static_cast<std::size_t>(n), kNone);
   factor_rows(b_end_, n, where);
-  lu_f_.resize(lu_.size());
+  lower_f_.resize(lower_col_.size());
+  upper_f_.resize(upper_col_.size());
   auto to_float = [&](Index begin, Index end) {
-    for (Index q = begin; q < end; ++q) lu_f_[q] = lu_[q].cast<float>();
+    for (Index k = begin; k < end; ++k) {
+      Index l = lower_ptr_[k], u = upper_ptr_[k];
+      for (Index q = perm_.row_ptr[k]; q < perm_.diag[k]; ++q) lower_f_[l++] = lu_[q].cast<float>();
+      for (Index q = perm_.diag[k] + 1; q < perm_.row_ptr[k + 1]; ++q) upper_f_[u++] = lu_[q].cast<float>();
+    }
   };
-  if (ex_ != nullptr) ex_->for_chunks(static_cast<Index>(lu_.size()), to_float);
-  else to_float(0, static_cast<Index>(lu_.size()));
+  if (ex_ != nullptr) ex_->for_chunks(n, to_float);
+  else to_float(0, n);
   ok_ = std::find(bad_.begin(), bad_.end(), char{1}) == bad_.end();
   return ok_;
 }
 
 // Forward: z_i = b_{new2old i} - sum_{k < i} L_ik z_k.
 void BlockIlu0::forward_rows(Index begin, Index end, const double* b) const {
-  const BlockPattern& p = perm_;
   for (Index i = begin; i < end; ++i) {
     State y = Eigen::Map<const State>(b + 4 * static_cast<std::ptrdiff_t>(new2old_[i]));
-    for (Index q = p.row_ptr[i]; q < p.diag[i]; ++q)
-      y.noalias() -= lu_f_[q].cast<double>() * z_.segment<4>(4 * p.col[q]);
+    for (Index q = lower_ptr_[i]; q < lower_ptr_[i + 1]; ++q)
+      y.noalias() -= lower_f_[q].cast<double>() * z_.segment<4>(4 * lower_col_[q]);
     z_.segment<4>(4 * i) = y;
   }
 }
 
 // Backward: z_i = U_ii^-1 (z_i - sum_{j > i} U_ij z_j); x_{new2old i} = z_i.
 void BlockIlu0::backward_rows(Index begin, Index end, double* x) const {
-  const BlockPattern& p = perm_;
   for (Index i = end - 1; i >= begin; --i) {
     State y = z_.segment<4>(4 * i);
-    for (Index q = p.diag[i] + 1; q < p.row_ptr[i + 1]; ++q)
-      y.noalias() -= lu_f_[q].cast<double>() * z_.segment<4>(4 * p.col[q]);
+    for (Index q = upper_ptr_[i]; q < upper_ptr_[i + 1]; ++q)
+      y.noalias() -= upper_f_[q].cast<double>() * z_.segment<4>(4 * upper_col_[q]);
     const State v = diag_inv_[i] * y;
     z_.segment<4>(4 * i) = v;
     Eigen::Map<State>(x + 4 * static_cast<std::ptrdiff_t>(new2old_[i])) = v;

@@ -10,7 +10,7 @@
 // factored and swept as two tasks on the Executor, then the separator rows; every row is computed
 // by the same operations in the same order whatever the thread count, so the bits do not depend on
 // it. Without set_ordering(): the natural order, serial. Factored in double, swept with float
-// copies of the off-diagonal factors.
+// copies of the off-diagonal factors, L and U stored apart (one stream per sweep).
 //
 // The class is usable as the Preconditioner of Eigen's iterative solvers (Eigen::BiCGSTAB): the
 // owner calls factorize_blocks() before solver.compute(); compute()/analyzePattern()/factorize()
@@ -66,11 +66,14 @@ class BlockIlu0 {
   std::vector<Index> new2old_;
   Index a_end_ = 0, b_end_ = 0;
   std::vector<Block> lu_;        // L (strictly lower, unit diagonal implied) and U off-diagonal
-  // The factors as the sweeps read them, in single precision: the sweeps are bound by memory
-  // bandwidth (every block read once per apply), and float halves it; the preconditioner stays a
-  // fixed linear operator, its rounding far below the incompleteness of ILU(0).
-  std::vector<Eigen::Matrix4f> lu_f_;
   std::vector<Block> diag_inv_;  // inverse of U's diagonal blocks
+  // The off-diagonal factors as the sweeps read them, in single precision and in two arrays, L's
+  // blocks row by row (the forward sweep's one stream) and U's (the backward sweep's, with
+  // diag_inv_): the sweeps are bound by memory bandwidth
+  // (every block read once per apply), and float halves it; the preconditioner stays a fixed linear
+  // operator, its rounding far below the incompleteness of ILU(0).
+  std::vector<Index> lower_ptr_, lower_col_, upper_ptr_, upper_col_;
+  std::vector<Eigen::Matrix4f> lower_f_, upper_f_;
   std::vector<char> bad_;        // per row: singular pivot
   mutable Eigen::VectorXd z_;    // the sweeps' vector in elimination order
   bool ok_ = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
@@ -24,13 +25,17 @@ struct ImplicitSystem::Impl {
   BlockOperator op;                     // the block matrix as an Eigen operator
   SparseMatrix a;                       // scalar CSR copy, only for the ilut preconditioner
   bool scalar_pattern = false;
-  DomainOrdering ordering;              // the ILU's elimination order (block_ilu.hpp)
+  std::vector<Index> new2old, old2new;  // system row k = vertex new2old[k] (elimination order)
+  DomainOrdering ordering;              // the ILU's: the identity, with the domains' bounds
   bool ordered = false;                 // the preconditioners have it
   Eigen::GMRES<BlockOperator, BlockIlu0> gmres_ilu0;
-  Eigen::GMRES<NewtonOperator, BlockIlu0> gmres_newton;
+  Eigen::GMRES<PermutedNewtonOperator, BlockIlu0> gmres_newton;
   Eigen::BiCGSTAB<BlockOperator, BlockIlu0> bicgstab_ilu0;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut;
   Eigen::VectorXd x, b;
+  mutable std::vector<double> xo, yo;  // the Newton operator's vectors in the vertex numbering
+  void to_system(const std::vector<State>& rhs);  // b = rhs in the system's numbering
+  void from_system(std::vector<State>& du) const;  // du = x in the vertex numbering
 };
 
 ImplicitSystem::ImplicitSystem() : impl_(std::make_unique<Impl>()) {}
@@ -38,22 +43,35 @@ ImplicitSystem::~ImplicitSystem() = default;
 ImplicitSystem::ImplicitSystem(ImplicitSystem&&) noexcept = default;
 ImplicitSystem& ImplicitSystem::operator=(ImplicitSystem&&) noexcept = default;
 
+const BlockPattern& ImplicitSystem::pattern() const { return impl_->pattern; }
+const std::vector<Block>& ImplicitSystem::blocks() const { return impl_->blocks; }
+const DomainOrdering& ImplicitSystem::ordering() const { return impl_->ordering; }
+
 void ImplicitSystem::setup(const DualMesh& d) {
   Impl& m = *impl_;
   const Index nv = d.num_vertices, ne = d.num_edges();
+  // The system is numbered in the ILU's elimination order (block_ilu.hpp): block row k is vertex
+  // new2old[k]. The mesher's insertion order scatters a vertex's neighbours over the arrays; in this
+  // order (reverse Cuthill-McKee by domain) the mat-vec's and the sweeps' gathers stay local, and
+  // the ILU needs no permutation of its own. Vectors are permuted in solve() / solve_newton().
+  const VertexAdjacency g = vertex_adjacency(d);
+  const DomainOrdering order = two_domain_ordering(g.offset, g.adj);
+  m.new2old = order.new2old;
+  m.old2new.assign(static_cast<std::size_t>(nv), kNone);
+  for (Index k = 0; k < nv; ++k) m.old2new[m.new2old[k]] = k;
   BlockPattern& p = m.pattern;
   p.row_ptr.assign(static_cast<std::size_t>(nv) + 1, 0);
   p.col.clear();
   p.diag.resize(nv);
   std::vector<Index> row;
-  for (Index v = 0; v < nv; ++v) {
-    row.assign(1, v);
-    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k)
-      row.push_back(d.other(d.vert2edge[k], v));
+  for (Index k = 0; k < nv; ++k) {
+    const Index v = m.new2old[k];
+    row.assign(1, k);
+    for (Index q = g.offset[v]; q < g.offset[v + 1]; ++q) row.push_back(m.old2new[g.adj[q]]);
     std::sort(row.begin(), row.end());
-    p.diag[v] = p.row_ptr[v] + static_cast<Index>(std::lower_bound(row.begin(), row.end(), v) - row.begin());
+    p.diag[k] = p.row_ptr[k] + static_cast<Index>(std::lower_bound(row.begin(), row.end(), k) - row.begin());
     p.col.insert(p.col.end(), row.begin(), row.end());
-    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
+    p.row_ptr[k + 1] = static_cast<Index>(p.col.size());
   }
   auto position = [&](Index r, Index c) {
     return static_cast<Index>(std::lower_bound(p.col.begin() + p.row_ptr[r], p.col.begin() + p.row_ptr[r + 1], c) -
@@ -62,24 +80,32 @@ void ImplicitSystem::setup(const DualMesh& d) {
   m.pos_ab.resize(ne);
   m.pos_ba.resize(ne);
   for (Index e = 0; e < ne; ++e) {
-    const Index a = d.edge2vert[2 * e], b = d.edge2vert[2 * e + 1];
+    const Index a = m.old2new[d.edge2vert[2 * e]], b = m.old2new[d.edge2vert[2 * e + 1]];
     m.pos_ab[e] = position(a, b);
     m.pos_ba[e] = position(b, a);
   }
   m.blocks.assign(p.col.size(), Block::Zero());
-  std::vector<Index> offset(static_cast<std::size_t>(nv) + 1, 0), adj;
-  adj.reserve(d.vert2edge.size());
-  for (Index v = 0; v < nv; ++v) {
-    for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) adj.push_back(d.other(d.vert2edge[k], v));
-    offset[v + 1] = static_cast<Index>(adj.size());
-  }
-  m.ordering = two_domain_ordering(offset, adj);
+  m.ordering.new2old.resize(static_cast<std::size_t>(nv));
+  std::iota(m.ordering.new2old.begin(), m.ordering.new2old.end(), Index{0});
+  m.ordering.a_end = order.a_end;
+  m.ordering.b_end = order.b_end;
   m.ordered = false;
 
   m.scalar_pattern = false;
   const int n = 4 * nv;
   m.x.setZero(n);
   m.b.setZero(n);
+}
+
+void ImplicitSystem::Impl::to_system(const std::vector<State>& rhs) {
+  const auto nv = static_cast<Index>(rhs.size());
+  for (Index k = 0; k < nv; ++k) b.segment<4>(4 * k) = rhs[static_cast<std::size_t>(new2old[k])];
+}
+
+void ImplicitSystem::Impl::from_system(std::vector<State>& du) const {
+  const auto nv = static_cast<Index>(new2old.size());
+  du.resize(static_cast<std::size_t>(nv));
+  for (Index k = 0; k < nv; ++k) du[static_cast<std::size_t>(new2old[k])] = x.segment<4>(4 * k);
 }
 
 namespace {
@@ -123,7 +149,8 @@ void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, cons
   // + |C_i|/dt_i I; gathered per vertex in edge order. Then the scalar copy of the block row.
   const BlockPattern& p = m.pattern;
   ex.for_chunks(d.num_vertices, [&](Index begin, Index end) {
-    for (Index v = begin; v < end; ++v) {
+    for (Index row = begin; row < end; ++row) {
+      const Index v = m.new2old[row];
       Block sum = diag[v] * Block::Identity();
       for (Index k = d.vert2edge_offset[v]; k < d.vert2edge_offset[v + 1]; ++k) {
         const Index e = d.vert2edge[k];
@@ -134,7 +161,7 @@ void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, cons
         sum += boundary_flux_jacobian(op.bface_kind()[f], u[v], w[v], op.outside_state(f), d.bface_normal[f],
                                       fp.gamma);
       }
-      m.blocks[p.diag[v]] = sum;
+      m.blocks[p.diag[row]] = sum;
     }
   });
   m.op = BlockOperator(&m.pattern, &m.blocks, &ex);
@@ -162,8 +189,7 @@ void ImplicitSystem::assemble(const DualMesh& d, const SpatialOperator& op, cons
 LinearSolveReport ImplicitSystem::solve(const std::vector<State>& rhs, std::vector<State>& du,
                                         const EulerOptions& o) {
   Impl& m = *impl_;
-  const auto n = static_cast<Eigen::Index>(4 * rhs.size());
-  for (Eigen::Index i = 0; i < n; ++i) m.b[i] = rhs[static_cast<std::size_t>(i / 4)][i % 4];
+  m.to_system(rhs);
   LinearSolveReport report;
   auto run = [&](auto& solver, const auto& matrix) {
     solver.setMaxIterations(o.linear_max_iterations);
@@ -194,8 +220,7 @@ LinearSolveReport ImplicitSystem::solve(const std::vector<State>& rhs, std::vect
     run(m.bicgstab_ilut, m.a);
   }
   if (!report.finite) return report;
-  du.resize(rhs.size());
-  for (Eigen::Index i = 0; i < n; ++i) du[static_cast<std::size_t>(i / 4)][i % 4] = m.x[i];
+  m.from_system(du);
   return report;
 }
 
@@ -206,15 +231,15 @@ namespace rebay::euler2d {
 LinearSolveReport ImplicitSystem::solve_newton(const NewtonOperator& a, const std::vector<State>& rhs,
                                                std::vector<State>& du, const EulerOptions& o) {
   Impl& m = *impl_;
-  const auto n = static_cast<Eigen::Index>(4 * rhs.size());
-  for (Eigen::Index i = 0; i < n; ++i) m.b[i] = rhs[static_cast<std::size_t>(i / 4)][i % 4];
+  m.to_system(rhs);
   LinearSolveReport report;
   auto& solver = m.gmres_newton;
   solver.preconditioner().factorize_blocks(m.pattern, m.blocks);
   solver.set_restart(o.newton_max_iterations);
   solver.setMaxIterations(o.newton_max_iterations);
   solver.setTolerance(o.newton_tolerance);
-  solver.compute(a);
+  const PermutedNewtonOperator pa(&a, &m.new2old, &m.xo, &m.yo);
+  solver.compute(pa);
   if (solver.info() != Eigen::Success) {
     report.finite = false;
     return report;
@@ -224,8 +249,7 @@ LinearSolveReport ImplicitSystem::solve_newton(const NewtonOperator& a, const st
   report.relative_residual = solver.error();
   report.finite = m.x.allFinite();
   if (!report.finite) return report;
-  du.resize(rhs.size());
-  for (Eigen::Index i = 0; i < n; ++i) du[static_cast<std::size_t>(i / 4)][i % 4] = m.x[i];
+  m.from_system(du);
   return report;
 }
 

@@ -7,11 +7,15 @@
 // Off-diagonal blocks are written per edge (each block has one writer); a diagonal block is the
 // negated sum of its column's off-diagonal blocks plus the boundary Jacobians and |C_i| / dt_i,
 // gathered per vertex in a fixed order: deterministic for any thread count.
+// The system's rows are numbered in the block ILU's elimination order (two_domain_ordering,
+// renumbering.hpp), not the mesh's: the mat-vec's and the sweeps' gathers stay local and the ILU
+// permutes nothing; rhs and du are in the mesh's numbering (permuted in solve()/solve_newton()).
 #pragma once
 
 #include <memory>
 #include <vector>
 
+#include "euler2d/block_ilu.hpp"
 #include "euler2d/dual_mesh.hpp"
 #include "euler2d/euler_options.hpp"
 #include "euler2d/executor.hpp"
@@ -46,6 +50,11 @@ class ImplicitSystem {
   // first-order system.
   LinearSolveReport solve_newton(const NewtonOperator& a, const std::vector<State>& rhs, std::vector<State>& du,
                                  const EulerOptions& options);
+
+  // The assembled system and the ILU's elimination order (for the kernel benchmark).
+  const BlockPattern& pattern() const;
+  const std::vector<Block>& blocks() const;
+  const DomainOrdering& ordering() const;
 
  private:
   struct Impl;

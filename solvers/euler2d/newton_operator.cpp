@@ -63,4 +63,25 @@ void NewtonOperator::multiply(const double* x, double* y) const {
   });
 }
 
+void PermutedNewtonOperator::multiply(const double* x, double* y) const {
+  const std::vector<rebay::Index>& new2old = *new2old_;
+  const auto nv = static_cast<rebay::Index>(new2old.size());
+  xo_->resize(4 * new2old.size());
+  yo_->resize(4 * new2old.size());
+  double* xo = xo_->data();
+  const double* yo = yo_->data();
+  const Executor& ex = *a_->executor();
+  ex.for_chunks(nv, [&](rebay::Index begin, rebay::Index end) {
+    for (rebay::Index k = begin; k < end; ++k)
+      Eigen::Map<State>(xo + 4 * static_cast<std::ptrdiff_t>(new2old[k])) =
+          Eigen::Map<const State>(x + 4 * static_cast<std::ptrdiff_t>(k));
+  });
+  a_->multiply(xo, yo_->data());
+  ex.for_chunks(nv, [&](rebay::Index begin, rebay::Index end) {
+    for (rebay::Index k = begin; k < end; ++k)
+      Eigen::Map<State>(y + 4 * static_cast<std::ptrdiff_t>(k)) =
+          Eigen::Map<const State>(yo + 4 * static_cast<std::ptrdiff_t>(new2old[k]));
+  });
+}
+
 }  // namespace rebay::euler2d

@@ -19,11 +19,14 @@
 
 namespace rebay::euler2d {
 class NewtonOperator;
+class PermutedNewtonOperator;
 }
 
 namespace Eigen::internal {
 template <>
 struct traits<rebay::euler2d::NewtonOperator> : public traits<Eigen::SparseMatrix<double>> {};
+template <>
+struct traits<rebay::euler2d::PermutedNewtonOperator> : public traits<Eigen::SparseMatrix<double>> {};
 }  // namespace Eigen::internal
 
 namespace rebay::euler2d {
@@ -51,6 +54,7 @@ class NewtonOperator : public Eigen::EigenBase<NewtonOperator> {
   void multiply(const double* x, double* y) const;
   // Residual evaluations so far.
   int evaluations() const { return evaluations_; }
+  const Executor* executor() const { return ex_; }
 
  private:
   SpatialOperator* op_;
@@ -65,9 +69,52 @@ class NewtonOperator : public Eigen::EigenBase<NewtonOperator> {
   mutable int evaluations_ = 0;
 };
 
+// The same operator on vectors numbered otherwise: entry block k is vertex new2old[k] (the
+// implicit system's elimination order, implicit_system.hpp). xo, yo: scratch of 4 x vertices.
+class PermutedNewtonOperator : public Eigen::EigenBase<PermutedNewtonOperator> {
+ public:
+  using Scalar = double;
+  using RealScalar = double;
+  using StorageIndex = int;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
+
+  PermutedNewtonOperator() = default;
+  PermutedNewtonOperator(const NewtonOperator* a, const std::vector<rebay::Index>* new2old, std::vector<double>* xo,
+                         std::vector<double>* yo)
+      : a_(a), new2old_(new2old), xo_(xo), yo_(yo) {}
+  Eigen::Index rows() const { return a_->rows(); }
+  Eigen::Index cols() const { return rows(); }
+  template <class Rhs>
+  Eigen::Product<PermutedNewtonOperator, Rhs, Eigen::AliasFreeProduct> operator*(const Eigen::MatrixBase<Rhs>& x) const {
+    return Eigen::Product<PermutedNewtonOperator, Rhs, Eigen::AliasFreeProduct>(*this, x.derived());
+  }
+  void multiply(const double* x, double* y) const;
+
+ private:
+  const NewtonOperator* a_ = nullptr;
+  const std::vector<rebay::Index>* new2old_ = nullptr;
+  std::vector<double>* xo_ = nullptr;
+  std::vector<double>* yo_ = nullptr;
+};
+
 }  // namespace rebay::euler2d
 
 namespace Eigen::internal {
+
+template <class Rhs>
+struct generic_product_impl<rebay::euler2d::PermutedNewtonOperator, Rhs, SparseShape, DenseShape, GemvProduct>
+    : generic_product_impl_base<rebay::euler2d::PermutedNewtonOperator, Rhs,
+                                generic_product_impl<rebay::euler2d::PermutedNewtonOperator, Rhs>> {
+  using Scalar = typename Product<rebay::euler2d::PermutedNewtonOperator, Rhs>::Scalar;
+  template <class Dest>
+  static void scaleAndAddTo(Dest& dst, const rebay::euler2d::PermutedNewtonOperator& a, const Rhs& rhs,
+                            const Scalar& alpha) {
+    const Eigen::Ref<const Eigen::VectorXd> x(rhs);
+    Eigen::VectorXd y(a.rows());
+    a.multiply(x.data(), y.data());
+    dst.noalias() += alpha * y;
+  }
+};
 
 template <class Rhs>
 struct generic_product_impl<rebay::euler2d::NewtonOperator, Rhs, SparseShape, DenseShape, GemvProduct>
