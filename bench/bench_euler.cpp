@@ -49,6 +49,37 @@ double upper_shock(const Mesh2& mesh, const FlowFields& f, double cp_star) {
   return x;
 }
 
+struct KindCost {
+  int steps = 0;
+  double linear = 0.0, cpu = 0.0, wall = 0.0;
+};
+
+struct Linearity {
+  Index points = 0;
+  KindCost kinds[2];
+  double residual_cpu = 0.0;  // one second-order residual
+  double ns_per_point_it(int k) const {
+    const KindCost& c = kinds[k];
+    return 1e9 * c.cpu / (static_cast<double>(points) * (c.linear + c.steps));
+  }
+};
+
+std::vector<Linearity>& linearity_rows() {
+  static std::vector<Linearity> rows;
+  return rows;
+}
+
+// CPU seconds of one second-order residual of the current state (minimum over repeats).
+double residual_cpu_seconds(EulerSolver& solver, int reps) {
+  double best = 1e300;
+  for (int k = 0; k < reps; ++k) {
+    const double c0 = cpu();
+    solver.residual();
+    best = std::min(best, cpu() - c0);
+  }
+  return best;
+}
+
 // REBAY_BENCH_OPTIONS="key=value,...": experiment with the solver options (cfl_max, cfl_ramp,
 // linear_max_iterations, linear_tolerance, gmres_restart, linear_solver=0|1, order_switch_orders,
 // freeze_limiter_orders).
@@ -199,7 +230,21 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
   // REBAY_BENCH_HISTORY=1: one line per iteration on stderr (CFL, density residual, linear
   // iterations, relaxed points, limiter frozen, CL).
   const bool history = std::getenv("REBAY_BENCH_HISTORY") != nullptr;
+  // Cost per step kind (first-order Jacobian / Newton-Krylov), from the process CPU time between
+  // callbacks; iteration 1 (which includes first-touch allocations) is left out.
+  KindCost kinds[2];
+  double c_last = cpu(), w_last = now();
   const SolveReport r = solver.solve([&](const IterationRecord& h) {
+    const double c_now = cpu(), w_now = now();
+    if (h.iteration > 1) {
+      KindCost& k = kinds[h.newton ? 1 : 0];
+      ++k.steps;
+      k.linear += h.linear_iterations;
+      k.cpu += c_now - c_last;
+      k.wall += w_now - w_last;
+    }
+    c_last = c_now;
+    w_last = w_now;
     if (history)
       std::fprintf(stderr, "%4d cfl %9.3g res %10.4g lin %3d %8.2g%s relaxed %6d frozen %d cl %.5f t %.2f\n", h.iteration,
                    h.cfl, h.residual[0], h.linear_iterations, h.linear_residual, h.newton ? "N" : " ", static_cast<int>(h.relaxed_points),
@@ -224,8 +269,38 @@ void run(const char* label, const Mesh2& input, bool vortex, int threads, bool r
               label, mesh.num_points(), solver.dual().num_edges(), solver.options().threads == 0 ? 0 : threads,
               wall / r.iterations, cpu_s / r.iterations, r.iterations, drop, wall, cpu_s, edges / residual_s,
               c.cl, c.cd, c.cm, x_shock, r.stop_reason.c_str());
+  const double residual_cpu = residual_cpu_seconds(solver, reps);
+  Linearity lin{mesh.num_points(), {kinds[0], kinds[1]}, residual_cpu};
+  for (int k = 0; k < 2; ++k) {
+    const KindCost& kc = kinds[k];
+    if (kc.steps == 0) continue;
+    std::printf("       %-11s steps %4d  GMRES it/step %5.1f  cpu s/step %7.4f  wall s/step %7.4f  "
+                "cpu ns/(point x (GMRES it + 1)) %6.1f\n",
+                k == 0 ? "first-order" : "newton", kc.steps, kc.linear / kc.steps, kc.cpu / kc.steps,
+                kc.wall / kc.steps, lin.ns_per_point_it(k));
+  }
+  std::printf("       residual (2nd order) cpu ns/point %6.1f\n", 1e9 * residual_cpu / mesh.num_points());
+  linearity_rows().push_back(lin);
   std::fflush(stdout);
   (void)setup_s;
+}
+
+// Linearity in N: the cost of one GMRES iteration per point (the steps' CPU time divided by points x
+// (GMRES iterations + 1), the +1 for the step's residual, Jacobian and factorisation) of each step
+// kind, and of one residual per point, at the largest mesh over the smallest of the run.
+void print_linearity() {
+  const std::vector<Linearity>& rows = linearity_rows();
+  if (rows.size() < 2) return;
+  const auto [lo, hi] = std::minmax_element(rows.begin(), rows.end(),
+                                            [](const Linearity& a, const Linearity& b) { return a.points < b.points; });
+  std::printf("linearity (cpu cost per point, %d points over %d points = x%.2f points):", hi->points, lo->points,
+              static_cast<double>(hi->points) / lo->points);
+  for (int k = 0; k < 2; ++k)
+    if (lo->kinds[k].steps > 0 && hi->kinds[k].steps > 0)
+      std::printf("  %s step per GMRES it x%.2f", k == 0 ? "first-order" : "newton",
+                  hi->ns_per_point_it(k) / lo->ns_per_point_it(k));
+  std::printf("  residual x%.2f  (1.00 = linear in N)\n",
+              (hi->residual_cpu / hi->points) / (lo->residual_cpu / lo->points));
 }
 
 }  // namespace
@@ -254,5 +329,6 @@ int main(int argc, char** argv) {
     if (rebay) run("rebay", testing::naca0012_rebay_mesh(0.001, 0.035), false, threads, rcm, sequenced, order1);
     if (ogrid) run("ogrid", testing::naca0012_ogrid(512, 196, 40.0), true, threads, rcm, sequenced, order1);
   }
+  if (meshes == "rebay") print_linearity();
   return 0;
 }
