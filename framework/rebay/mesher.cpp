@@ -207,7 +207,8 @@ class Generator {
       const double a = alpha(t, centre);
       if (a >= 1.0) queue_.push(t, a);
       const double rho = (centre - vertex_point(t, 0)).norm();
-      expected += equilateral_triangles(std::abs(signed_area(vertex_point(t, 0), vertex_point(t, 1), vertex_point(t, 2))), rho / a);
+      const double area = std::abs(signed_area(vertex_point(t, 0), vertex_point(t, 1), vertex_point(t, 2)));
+      expected += equilateral_triangles(area, rho / a);
     }
     set_runaway_estimate(expected);
     while (!queue_.empty()) {
@@ -377,7 +378,7 @@ class Generator {
   double levels_ = options_.front_key_levels;
   bool buckets_on_ = quantise_ && options_.method == MeshMethod::kVoronoiSegment;
   FrontQueue queue_;
-  BucketQueue buckets_;
+  BucketQueue buckets_{buckets_on_ ? Index{1} << 14 : 0};  // its per-level tables only for method 2
 };
 
 }  // namespace

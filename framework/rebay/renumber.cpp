@@ -39,22 +39,24 @@ void renumber_for_locality(PlanarMesh& mesh, Index first_vertex) {
   auto map_vertex = [&](Index v) { return v >= 0 ? vold2new[v] : v; };  // kInfinite stays
   for (BoundaryEdge& e : mesh.boundary.edges) e.a = map_vertex(e.a), e.b = map_vertex(e.b);
 
-  // Triangles: a counting sort of the live slots by their largest (new) vertex id.
+  // Triangles: a counting sort of the live slots by their largest (new) vertex id. The vertex ids
+  // are mapped in place first, so the map (read at random) is read once per corner, not three times
+  // (the renumbering was 5% of a 1e6-triangle run, and grew faster than N: docs/benchmarks.md).
   std::vector<Index> start(static_cast<std::size_t>(nv) + 1, 0);
-  auto key_of = [&](Index t) {
-    const Index* v = &tri.tri2vert[3 * t];
-    return std::max({map_vertex(v[0]), map_vertex(v[1]), map_vertex(v[2]), Index{0}});
-  };
+  std::vector<Index> told2new(static_cast<std::size_t>(nt), kNone);  // first the key, then the new slot
   Index live = 0;
   for (Index t = 0; t < nt; ++t) {
     if (tri.is_dead(t)) continue;
-    ++start[key_of(t) + 1];
+    Index* v = &tri.tri2vert[3 * t];
+    v[0] = map_vertex(v[0]), v[1] = map_vertex(v[1]), v[2] = map_vertex(v[2]);
+    const Index key = std::max({v[0], v[1], v[2], Index{0}});
+    told2new[t] = key;
+    ++start[key + 1];
     ++live;
   }
   for (Index v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<Index> told2new(static_cast<std::size_t>(nt), kNone);
   for (Index t = 0; t < nt; ++t)
-    if (!tri.is_dead(t)) told2new[t] = start[key_of(t)]++;
+    if (told2new[t] != kNone) told2new[t] = start[told2new[t]]++;
 
   std::vector<Index> tri2vert(3 * static_cast<std::size_t>(live)), tri2tri(3 * static_cast<std::size_t>(live));
   std::vector<std::uint8_t> tri2flags(tri.has_flags() ? static_cast<std::size_t>(live) : 0);
@@ -62,7 +64,7 @@ void renumber_for_locality(PlanarMesh& mesh, Index first_vertex) {
     const Index n = told2new[t];
     if (n == kNone) continue;
     for (int k = 0; k < 3; ++k) {
-      tri2vert[3 * n + k] = map_vertex(tri.tri2vert[3 * t + k]);
+      tri2vert[3 * n + k] = tri.tri2vert[3 * t + k];
       tri2tri[3 * n + k] = told2new[tri.tri2tri[3 * t + k]];
     }
     if (!tri2flags.empty()) tri2flags[n] = tri.tri2flags[t];
