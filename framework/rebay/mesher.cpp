@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "geometry/triangle_geometry.hpp"
+#include "delaunay/spatial_sort.hpp"
 #include "rebay/bucket_queue.hpp"
 #include "rebay/front_queue.hpp"
 #include "rebay/renumber.hpp"
@@ -234,10 +235,43 @@ class Generator {
   double circumradius_of(const Vec2& a, const Vec2& b, const Vec2& c) const {
     return options_.testing_circumradius ? options_.testing_circumradius(a, b, c) : circumradius(a, b, c);
   }
-  void set_size(Index t, double rho, double f_local) {
+  void set_size(Index t, double rho, double f_local, const Vec2& where) {
     double key = options_.front_order == FrontOrder::kCircumradius ? rho : rho / f_local;
     if (quantise_) key = std::floor(levels_ * key);  // the level; the bucket queue's order is the same
+    if (region_bits_ > 0) key = region_major(key, where);
     sizes_[t] = {rho, key};
+  }
+
+  // ---- Regions of method 2's front (MesherOptions::front_region_triangles) ----
+  // The bounding box is cut into 4^region_bits_ cells, numbered along a Hilbert curve; a triangle's
+  // bucket is (cell, level), cell-major, so the front refines one cell through all its levels
+  // before the next cell (adjacent along the curve) starts. Levels of kRegionLevels and more (the
+  // first slivers of a boundary triangulation) stay global and come first.
+  static constexpr Index kRegionLevels = 2048;
+  static constexpr int kMaxRegionBits = 4;
+  double region_major(double level, const Vec2& where) const {
+    const Index regions = Index{1} << (2 * region_bits_);
+    if (level >= kRegionLevels) return level + static_cast<double>(regions * kRegionLevels);
+    const double cells = static_cast<double>(Index{1} << region_bits_);
+    auto cell = [&](double x, double lo, double extent) {
+      return static_cast<std::uint32_t>(std::clamp((x - lo) / extent * cells, 0.0, cells - 1.0));
+    };
+    const Vec2 extent = (box_hi_ - box_lo_).cwiseMax(Vec2::Constant(1e-300));
+    const auto r = static_cast<Index>(hilbert_index(cell(where.x(), box_lo_.x(), extent.x()),
+                                                    cell(where.y(), box_lo_.y(), extent.y()), region_bits_));
+    return level + static_cast<double>((regions - 1 - r) * kRegionLevels);
+  }
+  // Chooses the cells for `expected` triangles and sizes the bucket queue for them.
+  void set_regions(double expected) {
+    region_bits_ = 0;
+    const double per_region = static_cast<double>(options_.front_region_triangles);
+    if (!buckets_on_ || !(per_region > 0)) return;
+    while (region_bits_ < kMaxRegionBits && expected > per_region * static_cast<double>(Index{1} << (2 * region_bits_)))
+      ++region_bits_;
+    if (region_bits_ == 0) return;
+    box_lo_ = box_hi_ = tri_.points.front();
+    for (const Vec2& p : tri_.points) box_lo_ = box_lo_.cwiseMin(p), box_hi_ = box_hi_.cwiseMax(p);
+    buckets_ = BucketQueue((Index{1} << (2 * region_bits_)) * kRegionLevels);
   }
 
   // Section 6.1: a non-accepted triangle is active when one of its neighbours is accepted or
@@ -267,7 +301,7 @@ class Generator {
     const bool on_pq = (i == pq_[0] && j == pq_[1]) || (i == pq_[1] && j == pq_[0]);
     const double rho = circumradius_of(a, b, c);
     const double f_m = on_pq ? f_pq_ : f(0.5 * (tri_.points[i] + tri_.points[j]));
-    set_size(t, rho, f_m);
+    set_size(t, rho, f_m, (a + b + c) / 3.0);
     status_[t] = rho < options_.delta * f_m ? Status::kAccepted : Status::kWaiting;
   }
 
@@ -297,7 +331,19 @@ class Generator {
 
   void run_voronoi_segment() {
     // Section 6, step 3: classify the boundary triangulation's internal triangles.
+    // First the estimate of the final size, which chooses the front's regions.
     double expected = 0.0;
+    auto local_f = [&](Index t) {
+      const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
+      return initial_.f ? (*initial_.f)[t] : f((a + b + c) / 3.0);
+    };
+    for (Index t = 0; t < tri_.num_triangles(); ++t) {
+      if (!interior(t) || (initial_.accepted && (*initial_.accepted)[t])) continue;
+      expected += equilateral_triangles(std::abs(signed_area(vertex_point(t, 0), vertex_point(t, 1),
+                                                             vertex_point(t, 2))), local_f(t));
+    }
+    set_regions(expected);
+    set_runaway_estimate(expected);
     for (Index t = 0; t < tri_.num_triangles(); ++t) {
       if (!interior(t)) continue;
       if (initial_.accepted && (*initial_.accepted)[t]) {
@@ -305,12 +351,10 @@ class Generator {
         continue;
       }
       const Vec2 &a = vertex_point(t, 0), &b = vertex_point(t, 1), &c = vertex_point(t, 2);
-      const double rho = circumradius_of(a, b, c), f_c = initial_.f ? (*initial_.f)[t] : f((a + b + c) / 3.0);
-      expected += equilateral_triangles(std::abs(signed_area(a, b, c)), f_c);
-      set_size(t, rho, f_c);
+      const double rho = circumradius_of(a, b, c), f_c = local_f(t);
+      set_size(t, rho, f_c, (a + b + c) / 3.0);
       status_[t] = !initial_.accepted && rho < options_.delta * f_c ? Status::kAccepted : Status::kWaiting;
     }
-    set_runaway_estimate(expected);
     for (Index t = 0; t < tri_.num_triangles(); ++t) update_activity(t);
 
     while (!front_empty()) {
@@ -379,6 +423,8 @@ class Generator {
   bool buckets_on_ = quantise_ && options_.method == MeshMethod::kVoronoiSegment;
   FrontQueue queue_;
   BucketQueue buckets_{buckets_on_ ? Index{1} << 14 : 0};  // its per-level tables only for method 2
+  int region_bits_ = 0;  // 4^region_bits_ front regions (set_regions)
+  Vec2 box_lo_ = Vec2::Zero(), box_hi_ = Vec2::Zero();
 };
 
 }  // namespace

@@ -45,6 +45,13 @@ struct MesherOptions {
   // occasional 25-27 degree triangle on ellipse_uniform; that came from the smoothing, which is
   // now guarded (rebay/smoothing.hpp). 0: exact keys (the paper's order).
   int front_key_levels = 256;
+  // Method 2 with quantised keys: the front works through the domain region by region, each a cell
+  // of the bounding box cut into 4^k cells along a Hilbert curve, k the smallest (at most 4) with
+  // at most this many expected triangles per cell; within a cell the order is as above. Sweeping
+  // every key level over the whole domain read the mesh arrays far apart once they outgrew the
+  // cache: at 1e6 triangles this order measured 18% less CPU (docs/benchmarks.md). Meshes of up to
+  // this many triangles are one region (the order above, unchanged). 0: one region always.
+  int front_region_triangles = 32768;
   // Section 6.3: a new triangle is accepted when rho_i / f(M_i) < delta (NOTES.md's reading).
   double delta = 1.3;  // the paper uses 1.5; 1.3 measured better on Table I (docs/mesher.md)
   // Laplacian smoothing passes (section 7.1); 0 turns smoothing off.

@@ -40,6 +40,23 @@ TEST(Mesher, EllipseUniformMeetsTheQualityTarget) {
   EXPECT_GT(m.quality.min_angle_deg, 30.0);
 }
 
+// Method 2's front by regions (MesherOptions::front_region_triangles): 16 regions of some 2300
+// triangles each (smaller than the default's, so more triangles lie near a region border) and one
+// region (the plain order) both meet the ellipse_uniform targets. (64 regions of 570 triangles
+// measured 98.9%: regions must not be tiny, docs/benchmarks.md.)
+TEST(Mesher, FrontRegionsKeepTheUniformEllipseTargets) {
+  const CaseConfig config = load_case(kCases / "ellipse_uniform");
+  for (int per_region : {0, 4096}) {
+    MesherOptions options = config.mesher;
+    options.front_region_triangles = per_region;
+    const MeshedDomain m = mesh_domain(config.domain, config.size, config.directory, options, 5e7);
+    testing::expect_valid_conforming(m.mesh);
+    EXPECT_GE(m.quality.fraction_sigma_095, 0.99) << per_region;
+    EXPECT_GE(m.quality.edge_ratio_within, 0.90) << per_region;
+    EXPECT_GT(m.quality.min_angle_deg, 30.0) << per_region;
+  }
+}
+
 // Table I: on the clustered ellipse, method 2 with smoothing puts at least 93% of triangles at
 // sigma >= 0.95 and none below 0.5 (the paper: 76.7%), and method 2 beats method 1, with and
 // without smoothing.
