@@ -16,11 +16,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "euler2d/block_ilu.hpp"
 #include "euler2d/block_operator.hpp"
 #include "euler2d/euler_solver.hpp"
@@ -31,14 +31,10 @@
 
 using namespace rebay;
 using namespace rebay::euler2d;
+using rebay::bench::thread_cpu_seconds;
 
 namespace {
 
-double thread_cpu() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 long minor_faults() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -56,9 +52,9 @@ Timing measure(int repeats, const std::function<void()>& f) {
   t.seconds = 1e300;
   const long f0 = minor_faults();
   for (int k = 0; k < repeats; ++k) {
-    const double c0 = thread_cpu();
+    const double c0 = thread_cpu_seconds();
     f();
-    t.seconds = std::min(t.seconds, thread_cpu() - c0);
+    t.seconds = std::min(t.seconds, thread_cpu_seconds() - c0);
   }
   t.faults = static_cast<double>(minor_faults() - f0) / repeats;
   return t;
