@@ -281,6 +281,26 @@ TEST(EulerExplicit, MultistageRungeKuttaConvergesToTheImplicitSolution) {
   EXPECT_LT(diff, 2e-3);
 }
 
+// The block pattern of a matrix on the mesh's edges, in the vertex numbering: row v holds v and
+// its neighbours, in increasing order.
+BlockPattern edge_block_pattern(const VertexAdjacency& g) {
+  const auto n = static_cast<Index>(g.offset.size()) - 1;
+  BlockPattern p;
+  p.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
+  p.diag.resize(static_cast<std::size_t>(n));
+  for (Index v = 0; v < n; ++v) {
+    std::vector<Index> row{v};
+    for (Index k = g.offset[v]; k < g.offset[v + 1]; ++k) row.push_back(g.adj[k]);
+    std::sort(row.begin(), row.end());
+    for (Index c : row) {
+      if (c == v) p.diag[v] = static_cast<Index>(p.col.size());
+      p.col.push_back(c);
+    }
+    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
+  }
+  return p;
+}
+
 // The block ILU's elimination order: a permutation whose two domains share no edge (so their rows
 // can be factored and swept concurrently), balanced, with a separator far smaller than either; and
 // the permuted ILU(0) on the edge pattern solves a block-diagonal matrix exactly (the permutation
@@ -290,9 +310,7 @@ TEST(EulerOrdering, TwoDomainsAreUncoupledAndBalanced) {
   const DualMesh d = build_dual_mesh(mesh);
   const Index n = d.num_vertices;
   const VertexAdjacency g = vertex_adjacency(d);
-  const std::vector<Index>& offset = g.offset;
-  const std::vector<Index>& adj = g.adj;
-  const DomainOrdering o = two_domain_ordering(offset, adj);
+  const DomainOrdering o = two_domain_ordering(g.offset, g.adj);
   ASSERT_EQ(static_cast<Index>(o.new2old.size()), n);
   std::vector<int> part(static_cast<std::size_t>(n), -1);
   for (Index k = 0; k < n; ++k) {
@@ -309,19 +327,7 @@ TEST(EulerOrdering, TwoDomainsAreUncoupledAndBalanced) {
   EXPECT_LT(std::abs(na - nb), n / 10);
 
   // Block-diagonal matrix (off-diagonal blocks zero): ILU(0) in any order is exact.
-  BlockPattern p;
-  p.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
-  p.diag.resize(static_cast<std::size_t>(n));
-  for (Index v = 0; v < n; ++v) {
-    std::vector<Index> row{v};
-    for (Index k = offset[v]; k < offset[v + 1]; ++k) row.push_back(adj[k]);
-    std::sort(row.begin(), row.end());
-    for (Index c : row) {
-      if (c == v) p.diag[v] = static_cast<Index>(p.col.size());
-      p.col.push_back(c);
-    }
-    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
-  }
+  const BlockPattern p = edge_block_pattern(g);
   std::vector<Block> blocks(p.col.size(), Block::Zero());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -353,22 +359,8 @@ TEST(EulerLinear, GmresWithTheBlockIluSolvesANonsymmetricBlockSystem) {
   const DualMesh d = build_dual_mesh(mesh);
   const Index n = d.num_vertices;
   const VertexAdjacency g = vertex_adjacency(d);
-  const std::vector<Index>& offset = g.offset;
-  const std::vector<Index>& adj = g.adj;
-  BlockPattern p;
-  p.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
-  p.diag.resize(static_cast<std::size_t>(n));
-  for (Index v = 0; v < n; ++v) {
-    std::vector<Index> row{v};
-    for (Index k = offset[v]; k < offset[v + 1]; ++k) row.push_back(adj[k]);
-    std::sort(row.begin(), row.end());
-    for (Index c : row) {
-      if (c == v) p.diag[v] = static_cast<Index>(p.col.size());
-      p.col.push_back(c);
-    }
-    p.row_ptr[v + 1] = static_cast<Index>(p.col.size());
-  }
-  const DomainOrdering ordering = two_domain_ordering(offset, adj);
+  const BlockPattern p = edge_block_pattern(g);
+  const DomainOrdering ordering = two_domain_ordering(g.offset, g.adj);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Block> blocks(p.col.size());
